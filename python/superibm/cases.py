@@ -1,0 +1,65 @@
+"""Run OpenFOAM cases from Python (tests and validation)."""
+
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+TUTORIALS = REPO / "tutorials"
+
+
+def foam_env():
+    """The environment of etc/bashrc, as a dict (sourced once per process)."""
+    if not hasattr(foam_env, "_cache"):
+        out = subprocess.run(
+            ["bash", "-c", f". {REPO}/etc/bashrc >/dev/null && env -0"],
+            check=True, capture_output=True,
+        ).stdout
+        env = dict(kv.split("=", 1) for kv in out.decode().split("\0") if "=" in kv)
+        if "WM_PROJECT_DIR" not in env:
+            raise RuntimeError("OpenFOAM environment missing: run bin/setup")
+        foam_env._cache = env
+    return foam_env._cache
+
+
+def copy_case(name, dest):
+    """Copy tutorials/<name> (without outputs) to dest and return its path."""
+    src = TUTORIALS / name
+    dest = Path(dest)
+    shutil.copytree(
+        src, dest,
+        ignore=shutil.ignore_patterns("processor*", "log.*", "postProcessing"),
+    )
+    return dest
+
+
+def run(case, *cmd, log=None, parallel=0):
+    """Run an OpenFOAM application in case; raise with the log tail on failure."""
+    case = Path(case)
+    args = list(cmd)
+    if parallel:
+        args = ["mpirun", "--allow-run-as-root", "--oversubscribe",
+                "-np", str(parallel)] + args + ["-parallel"]
+    log = case / (log or f"log.{Path(cmd[0]).name}{'.par' if parallel else ''}")
+    with open(log, "w") as f:
+        res = subprocess.run(args, cwd=case, env=foam_env(), stdout=f,
+                             stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+    if res.returncode != 0:
+        tail = "".join(log.read_text().splitlines(True)[-30:])
+        raise RuntimeError(f"{' '.join(args)} failed in {case}:\n{tail}")
+    return log
+
+
+def set_entry(dict_file, key, value):
+    """Set a top-level entry of an OpenFOAM dictionary with foamDictionary."""
+    subprocess.run(["foamDictionary", str(dict_file), "-entry", key, "-set", str(value)],
+                   check=True, env=foam_env(), capture_output=True)
+
+
+def number_of_cells(case):
+    owner = Path(case) / "constant" / "polyMesh" / "owner"
+    for line in owner.read_text().splitlines():
+        if "note" in line and "nCells" in line:
+            return int(line.split("nCells:")[1].split()[0])
+    raise ValueError(f"{owner}: no nCells note")
