@@ -22,3 +22,6 @@ if (pimple.momentumPredictor())
 
     fvOptions.correct(U);
 }
+
+// superIbmFoam: direct forcing from the unforced prediction (eq. 2.3-2.5)
+ibm.correctForcing(U, UEqn);

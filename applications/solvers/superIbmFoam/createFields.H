@@ -44,3 +44,6 @@ autoPtr<incompressible::turbulenceModel> turbulence
 
 #include "createMRF.H"
 #include "createFvOptions.H"
+
+// superIbmFoam: particles from constant/particleProperties (none: pimpleFoam)
+immersedBoundary ibm(U);

@@ -53,6 +53,7 @@ Description
 #include "pimpleControl.H"
 #include "CorrectPhi.H"
 #include "fvOptions.H"
+#include "immersedBoundary.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -124,8 +125,6 @@ int main(int argc, char *argv[])
                 }
             }
 
-            // superIbmFoam: the immersed-boundary momentum source enters
-            // UEqn.H and pEqn.H (issue 4).
             #include "UEqn.H"
 
             // --- Pressure corrector loop
@@ -141,8 +140,8 @@ int main(int argc, char *argv[])
             }
         }
 
-        // superIbmFoam: hydrodynamic force and torque -> DEM sub-steps
-        // -> particle state for the next step (issue 4).
+        // superIbmFoam: hydrodynamic loads -> DEM sub-steps -> new eps
+        ibm.update(U);
 
         runTime.write();
 

@@ -1,0 +1,806 @@
+/*---------------------------------------------------------------------------*\
+  superIbmFoam: particle-resolved DNS of superquadric particles
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later (as OpenFOAM).
+\*---------------------------------------------------------------------------*/
+
+#include "immersedBoundary.H"
+#include "fvc.H"
+#include "unitConversion.H"
+#include "Time.H"
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace
+{
+
+inline Eigen::Vector3d toEigen(const vector& v)
+{
+    return Eigen::Vector3d(v.x(), v.y(), v.z());
+}
+
+inline vector toFoam(const Eigen::Vector3d& v)
+{
+    return vector(v(0), v(1), v(2));
+}
+
+//- Fail on keywords a dictionary does not know (catches typos)
+void checkKeywords(const Foam::dictionary& dict, const Foam::wordList& allowed)
+{
+    for (const Foam::entry& e : dict)
+    {
+        if (!allowed.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown entry '" << e.keyword() << "' in "
+                << dict.name() << nl << "    Allowed: " << allowed
+                << Foam::exit(Foam::FatalIOError);
+        }
+    }
+}
+
+superDEM::MotionMode readMotion(const Foam::dictionary& dict)
+{
+    const Foam::word motion(dict.get<Foam::word>("motion"));
+    if (motion == "fixed") return superDEM::MotionMode::Fixed;
+    if (motion == "prescribed") return superDEM::MotionMode::Prescribed;
+    if (motion == "free") return superDEM::MotionMode::Free;
+
+    FatalIOErrorInFunction(dict)
+        << "motion '" << motion << "' in " << dict.name()
+        << ": expected fixed, prescribed or free"
+        << Foam::exit(Foam::FatalIOError);
+    return superDEM::MotionMode::Fixed;
+}
+
+Eigen::Quaterniond readOrientation(const Foam::dictionary& dict)
+{
+    if (dict.found("quaternion"))
+    {
+        const Foam::List<Foam::scalar> q(dict.get<Foam::List<Foam::scalar>>("quaternion"));
+        if (q.size() != 4 || Foam::mag(q[0]) + Foam::mag(q[1])
+          + Foam::mag(q[2]) + Foam::mag(q[3]) < Foam::VSMALL)
+        {
+            FatalIOErrorInFunction(dict)
+                << "quaternion in " << dict.name()
+                << " needs four numbers (w x y z), not all zero"
+                << Foam::exit(Foam::FatalIOError);
+        }
+        return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
+    }
+    if (dict.found("orientation"))
+    {
+        const Foam::dictionary& o = dict.subDict("orientation");
+        checkKeywords(o, {"axis", "angle"});
+        const vector axis(o.get<vector>("axis"));
+        if (Foam::mag(axis) < Foam::VSMALL)
+        {
+            FatalIOErrorInFunction(o)
+                << "orientation axis in " << dict.name() << " is zero"
+                << Foam::exit(Foam::FatalIOError);
+        }
+        const Foam::scalar angle = Foam::degToRad(o.get<Foam::scalar>("angle"));
+        return Eigen::Quaterniond
+        (
+            Eigen::AngleAxisd(angle, toEigen(axis/Foam::mag(axis)))
+        );
+    }
+    return Eigen::Quaterniond::Identity();
+}
+
+superDEM::Superquadric readShape(const Foam::dictionary& dict)
+{
+    const Foam::word shape(dict.get<Foam::word>("shape"));
+    try
+    {
+        if (shape == "sphere")
+        {
+            const Foam::scalar d = dict.get<Foam::scalar>("diameter");
+            if (!(d > 0))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "diameter " << d << " in " << dict.name()
+                    << " must be positive" << Foam::exit(Foam::FatalIOError);
+            }
+            return superDEM::Superquadric::sphere(0.5*d);
+        }
+        if (shape == "superquadric")
+        {
+            const vector h(dict.get<vector>("halfLengths"));
+            return superDEM::Superquadric
+            (
+                h.x(), h.y(), h.z(),
+                dict.get<Foam::scalar>("epsilon1"),
+                dict.get<Foam::scalar>("epsilon2")
+            );
+        }
+    }
+    catch (const std::invalid_argument& err)
+    {
+        FatalIOErrorInFunction(dict)
+            << "shape of " << dict.name() << ": " << err.what()
+            << Foam::exit(Foam::FatalIOError);
+    }
+
+    FatalIOErrorInFunction(dict)
+        << "shape '" << shape << "' in " << dict.name()
+        << ": expected sphere or superquadric"
+        << Foam::exit(Foam::FatalIOError);
+    return superDEM::Superquadric::sphere(1);
+}
+
+} // End anonymous namespace
+} // End namespace Foam
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::immersedBoundary::readParticles()
+{
+    const dictionary& dict = dict_();
+
+    checkKeywords
+    (
+        dict,
+        {"FoamFile", "rhoFluid", "gravity", "coefficients", "volumeFraction",
+         "materials", "particles"}
+    );
+
+    rhoFluid_ = dict.get<scalar>("rhoFluid");
+    if (!(rhoFluid_ > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "rhoFluid " << rhoFluid_ << " must be positive"
+            << exit(FatalIOError);
+    }
+    gravity_ = dict.getOrDefault<vector>("gravity", Zero);
+
+    const dictionary coeffs(dict.subOrEmptyDict("coefficients"));
+    checkKeywords(coeffs, {"Uref", "dragDirection", "liftDirection"});
+    Uref_ = coeffs.getOrDefault<scalar>("Uref", 1);
+    dragDir_ = coeffs.getOrDefault<vector>("dragDirection", vector(1, 0, 0));
+    liftDir_ = coeffs.getOrDefault<vector>("liftDirection", vector(0, 1, 0));
+    if (!(Uref_ > 0) || mag(dragDir_) < VSMALL || mag(liftDir_) < VSMALL)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "coefficients: Uref must be positive and the directions non-zero"
+            << exit(FatalIOError);
+    }
+    dragDir_ /= mag(dragDir_);
+    liftDir_ -= (liftDir_ & dragDir_)*dragDir_;
+    if (mag(liftDir_) < SMALL)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "coefficients: liftDirection is parallel to dragDirection"
+            << exit(FatalIOError);
+    }
+    liftDir_ /= mag(liftDir_);
+
+    const dictionary vfDict(dict.subOrEmptyDict("volumeFraction"));
+    checkKeywords(vfDict, {"maxDepth", "refineBand"});
+    cellMap_.reset(new particleCellMap(mesh_, vfDict));
+
+    // Materials
+    const dictionary& matDicts = dict.subDict("materials");
+    HashTable<label> materialIndex;
+    HashTable<superDEM::Material> materialData;
+    for (const entry& e : matDicts)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(matDicts)
+                << "materials: '" << e.keyword() << "' is not a dictionary"
+                << exit(FatalIOError);
+        }
+        const dictionary& m = e.dict();
+        checkKeywords(m, {"density", "youngsModulus", "poissonsRatio"});
+        const superDEM::Material mat
+        (
+            m.get<scalar>("density"),
+            m.getOrDefault<scalar>("youngsModulus", 1e7),
+            m.getOrDefault<scalar>("poissonsRatio", 0.3)
+        );
+        if (!(mat.density > 0) || !(mat.youngsModulus > 0)
+         || !(mat.poissonRatio > -1 && mat.poissonRatio < 0.5))
+        {
+            FatalIOErrorInFunction(m)
+                << "material " << e.keyword() << ": density and youngsModulus"
+                << " must be positive, poissonsRatio in (-1, 0.5)"
+                << exit(FatalIOError);
+        }
+        materialData.insert(e.keyword(), mat);
+    }
+
+    // Particles
+    const dictionary& partDicts = dict.subDict("particles");
+    DynamicList<word> names;
+    for (const entry& e : partDicts)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(partDicts)
+                << "particles: '" << e.keyword() << "' is not a dictionary"
+                << exit(FatalIOError);
+        }
+        const dictionary& p = e.dict();
+        checkKeywords
+        (
+            p,
+            {"shape", "diameter", "halfLengths", "epsilon1", "epsilon2",
+             "material", "density", "position", "orientation", "quaternion",
+             "velocity", "angularVelocity", "motion"}
+        );
+
+        const superDEM::Superquadric shape(readShape(p));
+
+        const word matName(p.get<word>("material"));
+        if (!materialData.found(matName))
+        {
+            FatalIOErrorInFunction(p)
+                << "material '" << matName << "' of particle " << e.keyword()
+                << " is not in materials " << materialData.sortedToc()
+                << exit(FatalIOError);
+        }
+        superDEM::Material mat(materialData[matName]);
+        word key(matName);
+        if (p.found("density"))
+        {
+            mat.density = p.get<scalar>("density");
+            if (!(mat.density > 0))
+            {
+                FatalIOErrorInFunction(p)
+                    << "density of particle " << e.keyword()
+                    << " must be positive" << exit(FatalIOError);
+            }
+            key = matName + "@" + Foam::name(mat.density);
+        }
+        if (!materialIndex.found(key))
+        {
+            materialIndex.insert(key, dem_.system().materials().addMaterial(mat));
+        }
+
+        const superDEM::MotionMode mode(readMotion(p));
+        const vector x(p.get<vector>("position"));
+        const vector v(p.getOrDefault<vector>("velocity", Zero));
+        const vector w(p.getOrDefault<vector>("angularVelocity", Zero));
+
+        const label s = dem_.system().addShape(shape);
+        const label i = dem_.system().addParticle
+        (
+            s,
+            materialIndex[key],
+            toEigen(x),
+            readOrientation(p),
+            toEigen(v),
+            toEigen(w),
+            mode
+        );
+        dem_.system().particles().prescribedVelocity[i] = toEigen(v);
+        dem_.system().particles().prescribedOmega[i] = toEigen(w);
+
+        names.append(e.keyword());
+        anyMoving_ = anyMoving_ || mode != superDEM::MotionMode::Fixed;
+        anyFree_ = anyFree_ || mode == superDEM::MotionMode::Free;
+    }
+    names_.transfer(names);
+}
+
+
+void Foam::immersedBoundary::readState()
+{
+    const Time& runTime = mesh_.time();
+    IOobject io
+    (
+        "particleState",
+        runTime.timeName(),
+        "uniform",
+        runTime,
+        IOobject::READ_IF_PRESENT,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (!io.typeHeaderOk<IOdictionary>(true))
+    {
+        return;
+    }
+
+    const IOdictionary state(io);
+    superDEM::ParticleState& ps = dem_.system().particles();
+    forAll(names_, i)
+    {
+        const dictionary& d = state.subDict(names_[i]);
+        const List<scalar> q(d.get<List<scalar>>("quaternion"));
+        ps.position[i] = toEigen(d.get<vector>("position"));
+        ps.velocity[i] = toEigen(d.get<vector>("velocity"));
+        ps.omega[i] = toEigen(d.get<vector>("angularVelocity"));
+        ps.orientation[i] = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+        innerMomentum_[i] = d.get<vector>("innerMomentum");
+        innerAngularMomentum_[i] = d.get<vector>("innerAngularMomentum");
+    }
+    innerMomentumValid_ = true;
+    Info<< "immersedBoundary: particle state read from "
+        << io.objectPath() << endl;
+}
+
+
+void Foam::immersedBoundary::writeState() const
+{
+    const Time& runTime = mesh_.time();
+    IOdictionary state
+    (
+        IOobject
+        (
+            "particleState",
+            runTime.timeName(),
+            "uniform",
+            runTime,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+
+    const superDEM::ParticleState& ps = dem_.system().particles();
+    forAll(names_, i)
+    {
+        dictionary d;
+        const Eigen::Quaterniond& q = ps.orientation[i];
+        d.add("position", toFoam(ps.position[i]));
+        d.add("velocity", toFoam(ps.velocity[i]));
+        d.add("angularVelocity", toFoam(ps.omega[i]));
+        d.add("quaternion", List<scalar>({q.w(), q.x(), q.y(), q.z()}));
+        d.add("innerMomentum", innerMomentum_[i]);
+        d.add("innerAngularMomentum", innerAngularMomentum_[i]);
+        d.add("force", hydroForce_[i]);
+        d.add("torque", hydroTorque_[i]);
+        state.add(names_[i], d);
+    }
+    state.regIOobject::writeObject
+    (
+        IOstream::ASCII, IOstream::currentVersion, IOstream::UNCOMPRESSED, true
+    );
+}
+
+
+void Foam::immersedBoundary::mapParticles(const bool movingOnly)
+{
+    const superDEM::ParticleState& ps = dem_.system().particles();
+
+    scalarField& eps = volumeFraction_->primitiveFieldRef();
+    if (!movingOnly)
+    {
+        eps = 0;
+    }
+
+    forAll(names_, i)
+    {
+        if (movingOnly && ps.mode[i] == superDEM::MotionMode::Fixed)
+        {
+            continue;
+        }
+        // Remove the old footprint and its forcing
+        forAll(cells_[i], k)
+        {
+            eps[cells_[i][k]] -= fractions_[i][k];
+            force_->primitiveFieldRef()[cells_[i][k]] = Zero;
+        }
+        cellMap_->covered
+        (
+            dem_.system().particleShape(i),
+            ps.position[i],
+            dem_.system().rotation(i),
+            cells_[i],
+            fractions_[i]
+        );
+        forAll(cells_[i], k)
+        {
+            eps[cells_[i][k]] += fractions_[i][k];
+        }
+        forcing_[i].setSize(cells_[i].size());
+        forcing_[i] = Zero;
+    }
+    eps = max(eps, scalar(0));
+    volumeFraction_->correctBoundaryConditions();
+}
+
+
+void Foam::immersedBoundary::innerMomenta
+(
+    const volVectorField& U,
+    List<vector>& P,
+    List<vector>& L
+) const
+{
+    const superDEM::ParticleState& ps = dem_.system().particles();
+    const vectorField& C = mesh_.C();
+    const scalarField& V = mesh_.V();
+
+    forAll(names_, i)
+    {
+        const vector X(toFoam(ps.position[i]));
+        P[i] = Zero;
+        L[i] = Zero;
+        forAll(cells_[i], k)
+        {
+            const label c = cells_[i][k];
+            const vector m(fractions_[i][k]*V[c]*U[c]);
+            P[i] += m;
+            L[i] += (C[c] - X) ^ m;
+        }
+    }
+    Pstream::listCombineGather(P, plusEqOp<vector>());
+    Pstream::listCombineScatter(P);
+    Pstream::listCombineGather(L, plusEqOp<vector>());
+    Pstream::listCombineScatter(L);
+}
+
+
+void Foam::immersedBoundary::moveParticles(const scalar deltaT)
+{
+    forAll(names_, i)
+    {
+        dem_.setExternalForceTorque
+        (
+            i, toEigen(hydroForce_[i]), toEigen(hydroTorque_[i])
+        );
+    }
+
+    // DEM sub-steps: the contact time scale at the fastest particle speed
+    // (at least 0.1 m/s so a resting bed still resolves a contact)
+    label nSub = 1;
+    if (anyFree_)
+    {
+        const superDEM::ParticleState& ps = dem_.system().particles();
+        scalar vMax = 0.1;
+        forAll(names_, i)
+        {
+            vMax = max(vMax, scalar(ps.velocity[i].norm()));
+        }
+        const scalar dtDem = dem_.recommendedTimeStep(vMax);
+        nSub = max(label(1), label(std::ceil(deltaT/dtDem)));
+    }
+    dem_.advance(deltaT/nSub, nSub);
+
+    if (anyFree_ && (mesh_.time().timeIndex() % 100 == 1 || nSub > 1000))
+    {
+        Info<< "immersedBoundary: " << nSub << " DEM sub-steps of "
+            << deltaT/nSub << " s" << endl;
+    }
+}
+
+
+void Foam::immersedBoundary::openOutputs()
+{
+    if (!Pstream::master())
+    {
+        return;
+    }
+    const Time& runTime = mesh_.time();
+    const fileName dir
+    (
+        runTime.globalPath()/"postProcessing"/"particles"/runTime.timeName()
+    );
+    mkDir(dir);
+    outputs_.setSize(names_.size());
+    forAll(names_, i)
+    {
+        outputs_.set(i, new OFstream(dir/(names_[i] + ".dat")));
+        OFstream& os = outputs_[i];
+        os.precision(10);
+        os  << "# Particle " << names_[i] << ": hydrodynamic force [N] and"
+            << " torque [N m] about the centre; C_D, C_L, C_T with Uref "
+            << Uref_ << ", drag " << dragDir_ << ", lift " << liftDir_
+            << ", d = " << equivalentDiameter(i) << nl
+            << "# Time Fx Fy Fz Tx Ty Tz Cd Cl Ct x y z Ux Uy Uz wx wy wz"
+            << endl;
+    }
+}
+
+
+void Foam::immersedBoundary::writeOutputs() const
+{
+    if (!Pstream::master())
+    {
+        return;
+    }
+    const superDEM::ParticleState& ps = dem_.system().particles();
+    const vector torqueAxis(dragDir_ ^ liftDir_);
+    forAll(names_, i)
+    {
+        const scalar d = equivalentDiameter(i);
+        const scalar q = 0.5*rhoFluid_*sqr(Uref_);
+        const scalar A = constant::mathematical::pi*sqr(d)/4;
+        const vector& F = hydroForce_[i];
+        const vector& T = hydroTorque_[i];
+        OFstream& os = const_cast<OFstream&>(outputs_[i]);
+        os  << mesh_.time().timeName()
+            << ' ' << F.x() << ' ' << F.y() << ' ' << F.z()
+            << ' ' << T.x() << ' ' << T.y() << ' ' << T.z()
+            << ' ' << (F & dragDir_)/(q*A)
+            << ' ' << (F & liftDir_)/(q*A)
+            << ' ' << (T & torqueAxis)/(q*A*d/2);
+        for (const Eigen::Vector3d* v : {&ps.position[i], &ps.velocity[i], &ps.omega[i]})
+        {
+            os << ' ' << (*v)(0) << ' ' << (*v)(1) << ' ' << (*v)(2);
+        }
+        os << endl;
+    }
+}
+
+
+Foam::scalar Foam::immersedBoundary::equivalentDiameter(const label i) const
+{
+    return dem_.system().particleShape(i).volumeEquivalentDiameter();
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
+:
+    mesh_(U.mesh()),
+    dict_(),
+    rhoFluid_(1),
+    gravity_(Zero),
+    Uref_(1),
+    dragDir_(1, 0, 0),
+    liftDir_(0, 1, 0),
+    names_(),
+    dem_(),
+    cellMap_(),
+    innerMomentumValid_(false),
+    anyMoving_(false),
+    anyFree_(false)
+{
+    IOobject io
+    (
+        "particleProperties",
+        mesh_.time().constant(),
+        mesh_,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE
+    );
+    if (!io.typeHeaderOk<IOdictionary>(true))
+    {
+        Info<< "immersedBoundary: no constant/particleProperties,"
+            << " running without particles (as pimpleFoam)" << nl << endl;
+        return;
+    }
+
+    dict_.reset(new IOdictionary(io));
+    readParticles();
+
+    const label n = names_.size();
+    cells_.setSize(n);
+    fractions_.setSize(n);
+    forcing_.setSize(n);
+    hydroForce_.setSize(n, Zero);
+    hydroTorque_.setSize(n, Zero);
+    innerMomentum_.setSize(n, Zero);
+    innerAngularMomentum_.setSize(n, Zero);
+
+    readState();
+
+    volumeFraction_.reset
+    (
+        new volScalarField
+        (
+            IOobject
+            (
+                "ibmVolumeFraction",
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::AUTO_WRITE
+            ),
+            mesh_,
+            dimensionedScalar(dimless, Zero)
+        )
+    );
+    force_.reset
+    (
+        new volVectorField
+        (
+            IOobject
+            (
+                "ibmForce",
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::AUTO_WRITE
+            ),
+            mesh_,
+            dimensionedVector(dimAcceleration, Zero)
+        )
+    );
+
+    mapParticles(false);
+
+    // Report what the scene needs
+    const superDEM::ParticleState& ps = dem_.system().particles();
+    label nFixed = 0, nPrescribed = 0, nFree = 0, nSpheres = 0;
+    forAll(names_, i)
+    {
+        nFixed += ps.mode[i] == superDEM::MotionMode::Fixed;
+        nPrescribed += ps.mode[i] == superDEM::MotionMode::Prescribed;
+        nFree += ps.mode[i] == superDEM::MotionMode::Free;
+        nSpheres += dem_.system().particleShape(i).isSphere();
+    }
+    const scalar covered = gSum(volumeFraction_->primitiveField()*mesh_.V());
+    scalar exact = 0;
+    forAll(names_, i)
+    {
+        exact += dem_.system().particleShape(i).volume();
+    }
+
+    Info<< "immersedBoundary: " << n << " particles (" << nFixed << " fixed, "
+        << nPrescribed << " prescribed, " << nFree << " free; " << nSpheres
+        << " spheres on the exact sphere path)" << nl
+        << "    covered volume " << covered << " m3, particles "
+        << exact << " m3 (" << 100*(covered/exact - 1) << " %)" << nl;
+    if (!anyMoving_)
+    {
+        Info<< "    all particles fixed: volume fraction computed once,"
+            << " no DEM" << nl;
+    }
+    else if (!anyFree_)
+    {
+        Info<< "    no free particles: no DEM, prescribed motion only" << nl;
+    }
+    else if (n == 1)
+    {
+        Info<< "    single free particle: no neighbour search" << nl;
+    }
+    Info<< endl;
+
+    openOutputs();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::immersedBoundary::correctForcing
+(
+    volVectorField& U,
+    const fvVectorMatrix& UEqn
+)
+{
+    if (!active())
+    {
+        return;
+    }
+
+    const scalarField rA(1.0/UEqn.A()().primitiveField());
+
+    const superDEM::ParticleState& ps = dem_.system().particles();
+    const vectorField& C = mesh_.C();
+    vectorField& f = force_->primitiveFieldRef();
+    vectorField& Ui = U.primitiveFieldRef();
+
+    // Clear the last corrector's forcing in the cells it touched
+    forAll(names_, i)
+    {
+        for (const label c : cells_[i])
+        {
+            f[c] = Zero;
+        }
+    }
+
+    forAll(names_, i)
+    {
+        const Eigen::Vector3d& X = ps.position[i];
+        const Eigen::Vector3d& v = ps.velocity[i];
+        const Eigen::Vector3d& w = ps.omega[i];
+        forAll(cells_[i], k)
+        {
+            const label c = cells_[i][k];
+            const Eigen::Vector3d x(C[c].x(), C[c].y(), C[c].z());
+            const vector Up(toFoam(superDEM::rigidBodyVelocity(v, w, X, x)));
+            forcing_[i][k] = fractions_[i][k]*(Up - Ui[c])/rA[c];
+            f[c] += forcing_[i][k];
+        }
+    }
+
+    // U~ -> U_p* in covered cells (eq. 2.4), once per cell even where
+    // particles share a cell
+    labelHashSet done;
+    forAll(names_, i)
+    {
+        for (const label c : cells_[i])
+        {
+            if (done.insert(c))
+            {
+                Ui[c] += rA[c]*f[c];
+            }
+        }
+    }
+    U.correctBoundaryConditions();
+}
+
+
+void Foam::immersedBoundary::addForcing
+(
+    volVectorField& HbyA,
+    const volScalarField& rAU
+) const
+{
+    if (!active())
+    {
+        return;
+    }
+    HbyA.primitiveFieldRef() += rAU.primitiveField()*force_->primitiveField();
+}
+
+
+void Foam::immersedBoundary::update(const volVectorField& U)
+{
+    if (!active())
+    {
+        return;
+    }
+
+    const superDEM::ParticleState& ps = dem_.system().particles();
+    const vectorField& C = mesh_.C();
+    const scalarField& V = mesh_.V();
+    const scalar deltaT = mesh_.time().deltaTValue();
+
+    // Loads from the forcing (eq. 2.1, 2.6): the fluid received +f, the
+    // particle receives -f
+    forAll(names_, i)
+    {
+        const vector X(toFoam(ps.position[i]));
+        vector F(Zero), T(Zero);
+        forAll(cells_[i], k)
+        {
+            const label c = cells_[i][k];
+            const vector Fc(-rhoFluid_*V[c]*forcing_[i][k]);
+            F += Fc;
+            T += (C[c] - X) ^ Fc;
+        }
+        hydroForce_[i] = F;
+        hydroTorque_[i] = T;
+    }
+    Pstream::listCombineGather(hydroForce_, plusEqOp<vector>());
+    Pstream::listCombineScatter(hydroForce_);
+    Pstream::listCombineGather(hydroTorque_, plusEqOp<vector>());
+    Pstream::listCombineScatter(hydroTorque_);
+
+    // Rate of change of the fluid momentum inside moving particles
+    if (anyMoving_)
+    {
+        List<vector> P(names_.size()), L(names_.size());
+        innerMomenta(U, P, L);
+        if (innerMomentumValid_)
+        {
+            forAll(names_, i)
+            {
+                hydroForce_[i] += rhoFluid_*(P[i] - innerMomentum_[i])/deltaT;
+                hydroTorque_[i] +=
+                    rhoFluid_*(L[i] - innerAngularMomentum_[i])/deltaT;
+            }
+        }
+        innerMomentum_ = P;
+        innerAngularMomentum_ = L;
+        innerMomentumValid_ = true;
+    }
+
+    writeOutputs();
+
+    if (anyMoving_)
+    {
+        moveParticles(deltaT);
+        mapParticles(true);
+    }
+
+    if (mesh_.time().writeTime())
+    {
+        writeState();
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,264 @@
+/*---------------------------------------------------------------------------*\
+  superIbmFoam: particle-resolved DNS of superquadric particles
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later (as OpenFOAM).
+
+Class
+    Foam::immersedBoundary
+
+Description
+    The one place that knows both the fvMesh and the particles: the
+    volume-fraction direct-forcing immersed boundary of Wang et al. (2025)
+    in pimpleFoam's PIMPLE algorithm, coupled to libsuperDEM.
+
+    Each outer corrector, after the momentum predictor has given the unforced
+    velocity u~, the forcing (kinematic, per cell)
+
+        f = sum_p eps_p (U_p - u~) / A,     U_p = u_p + omega_p x (x - X_p)
+
+    with A = UEqn.A() drives the cell to U_p* = eps_p U_p + (1 - eps_p) u~
+    (paper eq. 2.3-2.5; 1/A replaces dt so the forcing is exact for the
+    implicit operator, whatever the time scheme). The same f enters HbyA in
+    the pressure equation, so the projection sees it and no spurious flux
+    crosses the body. The force and torque on particle p are
+
+        F_p = -rho_f sum_c f_p,c V_c + rho_f d/dt sum_c eps_p u V_c
+        T_p = -rho_f sum_c (x_c - X_p) x f_p,c V_c + (internal fluid term)
+
+    (paper eq. 2.1, 2.6; the internal-fluid terms of Uhlmann 2005 / Kempe &
+    Froehlich 2012 keep moving bodies stable near density ratio 1).
+
+    Motion modes: fixed (eps computed once, no DEM), prescribed (given
+    velocity and angular velocity), free (libsuperDEM: fluid load, gravity
+    and buoyancy, contacts). Particles are replicated on every processor;
+    each processor maps them onto its own cells and the loads are summed.
+
+    Output: postProcessing/particles/<startTime>/<name>.dat (time series of
+    force, torque, C_D, C_L, C_T, position, velocity), the field
+    ibmVolumeFraction (sum of eps_p) with the fields, and the particle state
+    in <time>/uniform/particleState for exact restarts.
+
+Usage
+    constant/particleProperties:
+    \verbatim
+    rhoFluid        1.2;            // [kg/m3] kinematic p -> forces
+    gravity         (0 0 0);        // [m/s2] (optional)
+
+    coefficients                    // for C_D, C_L, C_T (optional)
+    {
+        Uref            1;          // reference speed [m/s]
+        dragDirection   (1 0 0);
+        liftDirection   (0 1 0);    // C_T about dragDirection^liftDirection
+    }
+
+    volumeFraction { maxDepth 2; refineBand 1; }   // (optional)
+
+    materials
+    {
+        solid
+        {
+            density         1000;   // [kg/m3]
+            youngsModulus   1e7;    // [Pa]
+            poissonsRatio   0.3;
+        }
+    }
+
+    particles
+    {
+        sphere
+        {
+            shape           sphere;     // sphere | superquadric
+            diameter        0.1;        // sphere
+            // halfLengths  (a b c); epsilon1 1; epsilon2 1;  // superquadric
+            material        solid;
+            density         1000;       // (optional) overrides material
+            position        (0 0 0);
+            orientation     { axis (0 0 1); angle 0; }  // [deg] (optional)
+            // quaternion   (1 0 0 0);  // w x y z, alternative to the above
+            velocity        (0 0 0);    // (optional)
+            angularVelocity (0 0 0);    // [rad/s] (optional)
+            motion          fixed;      // fixed | prescribed | free
+        }
+    }
+    \endverbatim
+
+SourceFiles
+    immersedBoundary.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef immersedBoundary_H
+#define immersedBoundary_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "fvMatrices.H"
+#include "IOdictionary.H"
+#include "OFstream.H"
+#include "PtrList.H"
+
+#include "particleCellMap.H"
+#include "superDEM/DemSolver.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class immersedBoundary Declaration
+\*---------------------------------------------------------------------------*/
+
+class immersedBoundary
+{
+    // Private data
+
+        //- The mesh
+        const fvMesh& mesh_;
+
+        //- constant/particleProperties (absent: no particles, pimpleFoam)
+        autoPtr<IOdictionary> dict_;
+
+        //- Fluid density [kg/m3]
+        scalar rhoFluid_;
+
+        //- Gravity [m/s2]
+        vector gravity_;
+
+        //- Reference speed and directions for the coefficients
+        scalar Uref_;
+        vector dragDir_;
+        vector liftDir_;
+
+        //- Particle names, in particle order
+        wordList names_;
+
+        //- The DEM with the particles (replicated on every processor)
+        superDEM::DemSolver dem_;
+
+        //- Maps particles onto cells
+        autoPtr<particleCellMap> cellMap_;
+
+        //- Covered cells and fractions of each particle (this processor)
+        List<DynamicList<label>> cells_;
+        List<DynamicList<scalar>> fractions_;
+
+        //- Forcing of each particle in its cells [m/s2]
+        List<DynamicList<vector>> forcing_;
+
+        //- Sum of the covered volume fractions (output, ParaView)
+        autoPtr<volScalarField> volumeFraction_;
+
+        //- Total forcing per cell [m/s2] (enters HbyA)
+        autoPtr<volVectorField> force_;
+
+        //- Hydrodynamic force and torque on each particle [N], [N m]
+        List<vector> hydroForce_;
+        List<vector> hydroTorque_;
+
+        //- Fluid momentum and angular momentum inside each particle
+        //  (per unit density) at the end of the last step
+        List<vector> innerMomentum_;
+        List<vector> innerAngularMomentum_;
+        bool innerMomentumValid_;
+
+        //- True when any particle moves (eps recomputed every step)
+        bool anyMoving_;
+
+        //- True when any particle is free (DEM called)
+        bool anyFree_;
+
+        //- Time-series files (master only), one per particle
+        PtrList<OFstream> outputs_;
+
+
+    // Private Member Functions
+
+        //- Read the dictionary and create the particles
+        void readParticles();
+
+        //- Overwrite the particle state from <startTime>/uniform/particleState
+        void readState();
+
+        //- Write the particle state into <time>/uniform/particleState
+        void writeState() const;
+
+        //- Map every particle (or only the moving ones) onto the mesh
+        void mapParticles(const bool movingOnly);
+
+        //- Sum of eps*u*V and of eps*(x-X)^u*V for particle i
+        void innerMomenta(const volVectorField& U, List<vector>& P, List<vector>& L) const;
+
+        //- Advance the particles over the fluid step
+        void moveParticles(const scalar deltaT);
+
+        //- Open the time-series files
+        void openOutputs();
+
+        //- Append one line per particle to the time series
+        void writeOutputs() const;
+
+        //- Volume-equivalent diameter of particle i
+        scalar equivalentDiameter(const label i) const;
+
+        //- Disallow copies
+        immersedBoundary(const immersedBoundary&) = delete;
+        void operator=(const immersedBoundary&) = delete;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the velocity field's mesh; reads
+        //  constant/particleProperties if present
+        explicit immersedBoundary(const volVectorField& U);
+
+
+    // Member Functions
+
+        //- True if there are particles
+        bool active() const
+        {
+            return names_.size() > 0;
+        }
+
+        //- Forcing after the momentum predictor: U holds the unforced
+        //  prediction u~ on entry and U_p* on exit in covered cells
+        void correctForcing(volVectorField& U, const fvVectorMatrix& UEqn);
+
+        //- Add the forcing to HbyA (pressure equation)
+        void addForcing(volVectorField& HbyA, const volScalarField& rAU) const;
+
+        //- End of a fluid step: loads on the particles, particle motion,
+        //  re-mapping, output
+        void update(const volVectorField& U);
+
+        //- The particles
+        const superDEM::ParticleSystem& particles() const
+        {
+            return dem_.system();
+        }
+
+        //- Hydrodynamic force on particle i of the last step [N]
+        const vector& hydroForce(const label i) const
+        {
+            return hydroForce_[i];
+        }
+
+        //- Hydrodynamic torque on particle i of the last step [N m]
+        const vector& hydroTorque(const label i) const
+        {
+            return hydroTorque_[i];
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

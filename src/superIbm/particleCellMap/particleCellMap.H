@@ -1,0 +1,114 @@
+/*---------------------------------------------------------------------------*\
+  superIbmFoam: particle-resolved DNS of superquadric particles
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later (as OpenFOAM).
+
+Class
+    Foam::particleCellMap
+
+Description
+    Maps one superquadric particle onto the cells of an fvMesh: the cells it
+    covers and the covered volume fraction eps_p of each (paper eq. 2.4).
+
+    Works on any polyhedral cell: a cell is the union of the tetrahedra
+    (cell centre, face centre, two consecutive face points) and each is
+    intersected with the particle by superDEM::tetCoveredVolume on the
+    shape's radial level set. Only cells whose bounding box meets the
+    particle's bounding sphere are examined, found through the mesh's cell
+    octree (built once), so the cost is that of the cells near the particle,
+    never of the whole mesh.
+
+Usage
+    In constant/particleProperties (optional):
+    \verbatim
+    volumeFraction
+    {
+        maxDepth    2;      // levels of tetrahedron refinement at the surface
+        refineBand  1;      // refine tets closer than refineBand*size
+    }
+    \endverbatim
+
+SourceFiles
+    particleCellMap.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef particleCellMap_H
+#define particleCellMap_H
+
+#include "fvMesh.H"
+#include "meshSearch.H"
+#include "DynamicList.H"
+
+#include "superDEM/Superquadric.H"
+#include "superDEM/VolumeFraction.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class particleCellMap Declaration
+\*---------------------------------------------------------------------------*/
+
+class particleCellMap
+{
+    // Private data
+
+        //- The mesh
+        const fvMesh& mesh_;
+
+        //- Cell search (octree built on first use)
+        meshSearch search_;
+
+        //- Tetrahedron refinement controls
+        superDEM::VolumeFractionControls controls_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from mesh and the optional volumeFraction dictionary
+        particleCellMap(const fvMesh& mesh, const dictionary& dict);
+
+
+    // Member Functions
+
+        //- Cells covered by the shape at position X with rotation R
+        //  (body -> world) and their covered volume fractions (0, 1].
+        void covered
+        (
+            const superDEM::Superquadric& shape,
+            const Eigen::Vector3d& X,
+            const Eigen::Matrix3d& R,
+            DynamicList<label>& cells,
+            DynamicList<scalar>& fractions
+        ) const;
+
+        //- Covered volume fraction of one cell
+        scalar cellFraction
+        (
+            const label celli,
+            const superDEM::Superquadric& shape,
+            const Eigen::Vector3d& X,
+            const Eigen::Matrix3d& R
+        ) const;
+
+        //- Controls in use
+        const superDEM::VolumeFractionControls& controls() const
+        {
+            return controls_;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
