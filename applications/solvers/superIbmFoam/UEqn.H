@@ -14,6 +14,9 @@ fvVectorMatrix& UEqn = tUEqn.ref();
 
 UEqn.relax();
 
+// superIbmFoam: direct forcing towards U_p* = eps U_p + (1 - eps) U (eq. 2.4)
+ibm.addForcing(UEqn, U);
+
 fvOptions.constrain(UEqn);
 
 if (pimple.momentumPredictor())
@@ -22,6 +25,3 @@ if (pimple.momentumPredictor())
 
     fvOptions.correct(U);
 }
-
-// superIbmFoam: direct forcing from the unforced prediction (eq. 2.3-2.5)
-ibm.correctForcing(U, UEqn);

@@ -1,6 +1,5 @@
 volScalarField rAU(1.0/UEqn.A());
 volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
-ibm.addForcing(HbyA, rAU);  // superIbmFoam: the projection sees the forcing
 surfaceScalarField phiHbyA
 (
     "phiHbyA",

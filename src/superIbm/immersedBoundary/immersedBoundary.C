@@ -147,7 +147,7 @@ void Foam::immersedBoundary::readParticles()
     (
         dict,
         {"FoamFile", "rhoFluid", "gravity", "coefficients", "volumeFraction",
-         "materials", "particles"}
+         "maxFractionGap", "materials", "particles"}
     );
 
     rhoFluid_ = dict.get<scalar>("rhoFluid");
@@ -158,6 +158,13 @@ void Foam::immersedBoundary::readParticles()
             << exit(FatalIOError);
     }
     gravity_ = dict.getOrDefault<vector>("gravity", Zero);
+    maxFractionGap_ = dict.getOrDefault<scalar>("maxFractionGap", 1e-6);
+    if (!(maxFractionGap_ > 0 && maxFractionGap_ < 0.1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "maxFractionGap " << maxFractionGap_ << " outside (0, 0.1)"
+            << exit(FatalIOError);
+    }
 
     const dictionary coeffs(dict.subOrEmptyDict("coefficients"));
     checkKeywords(coeffs, {"Uref", "dragDirection", "liftDirection"});
@@ -552,6 +559,8 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     names_(),
     dem_(),
     cellMap_(),
+    diagA_(mesh_.nCells(), Zero),
+    maxFractionGap_(1e-6),
     innerMomentumValid_(false),
     anyMoving_(false),
     anyFree_(false)
@@ -663,10 +672,10 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::immersedBoundary::correctForcing
+void Foam::immersedBoundary::addForcing
 (
-    volVectorField& U,
-    const fvVectorMatrix& UEqn
+    fvVectorMatrix& UEqn,
+    const volVectorField& U
 )
 {
     if (!active())
@@ -674,21 +683,15 @@ void Foam::immersedBoundary::correctForcing
         return;
     }
 
-    const scalarField rA(1.0/UEqn.A()().primitiveField());
-
     const superDEM::ParticleState& ps = dem_.system().particles();
     const vectorField& C = mesh_.C();
-    vectorField& f = force_->primitiveFieldRef();
-    vectorField& Ui = U.primitiveFieldRef();
+    const scalarField& V = mesh_.V();
+    const scalarField& eps = volumeFraction_->primitiveField();
 
-    // Clear the last corrector's forcing in the cells it touched
-    forAll(names_, i)
-    {
-        for (const label c : cells_[i])
-        {
-            f[c] = Zero;
-        }
-    }
+    diagA_ = UEqn.A()().primitiveField();
+
+    scalarField& diag = UEqn.diag();
+    vectorField& source = UEqn.source();
 
     forAll(names_, i)
     {
@@ -700,39 +703,14 @@ void Foam::immersedBoundary::correctForcing
             const label c = cells_[i][k];
             const Eigen::Vector3d x(C[c].x(), C[c].y(), C[c].z());
             const vector Up(toFoam(superDEM::rigidBodyVelocity(v, w, X, x)));
-            forcing_[i][k] = fractions_[i][k]*(Up - Ui[c])/rA[c];
-            f[c] += forcing_[i][k];
+            const scalar gap = max(1 - eps[c], maxFractionGap_);
+            const scalar kappa = diagA_[c]*fractions_[i][k]/gap;
+
+            // fvMatrix: diag and source are per volume times V
+            diag[c] += kappa*V[c];
+            source[c] += kappa*V[c]*Up;
         }
     }
-
-    // U~ -> U_p* in covered cells (eq. 2.4), once per cell even where
-    // particles share a cell
-    labelHashSet done;
-    forAll(names_, i)
-    {
-        for (const label c : cells_[i])
-        {
-            if (done.insert(c))
-            {
-                Ui[c] += rA[c]*f[c];
-            }
-        }
-    }
-    U.correctBoundaryConditions();
-}
-
-
-void Foam::immersedBoundary::addForcing
-(
-    volVectorField& HbyA,
-    const volScalarField& rAU
-) const
-{
-    if (!active())
-    {
-        return;
-    }
-    HbyA.primitiveFieldRef() += rAU.primitiveField()*force_->primitiveField();
 }
 
 
@@ -748,8 +726,17 @@ void Foam::immersedBoundary::update(const volVectorField& U)
     const scalarField& V = mesh_.V();
     const scalar deltaT = mesh_.time().deltaTValue();
 
-    // Loads from the forcing (eq. 2.1, 2.6): the fluid received +f, the
-    // particle receives -f
+    // Loads from the forcing with the final velocity (eq. 2.1, 2.6): the
+    // fluid received f = kappa (U_p - U), the particle receives -f
+    const scalarField& eps = volumeFraction_->primitiveField();
+    vectorField& fTotal = force_->primitiveFieldRef();
+    forAll(names_, i)
+    {
+        for (const label c : cells_[i])
+        {
+            fTotal[c] = Zero;
+        }
+    }
     forAll(names_, i)
     {
         const vector X(toFoam(ps.position[i]));
@@ -757,6 +744,21 @@ void Foam::immersedBoundary::update(const volVectorField& U)
         forAll(cells_[i], k)
         {
             const label c = cells_[i][k];
+            const Eigen::Vector3d x(C[c].x(), C[c].y(), C[c].z());
+            const vector Up
+            (
+                toFoam
+                (
+                    superDEM::rigidBodyVelocity
+                    (
+                        ps.velocity[i], ps.omega[i], ps.position[i], x
+                    )
+                )
+            );
+            const scalar gap = max(1 - eps[c], maxFractionGap_);
+            forcing_[i][k] = diagA_[c]*fractions_[i][k]/gap*(Up - U[c]);
+            fTotal[c] += forcing_[i][k];
+
             const vector Fc(-rhoFluid_*V[c]*forcing_[i][k]);
             F += Fc;
             T += (C[c] - X) ^ Fc;
@@ -788,13 +790,14 @@ void Foam::immersedBoundary::update(const volVectorField& U)
         innerMomentumValid_ = true;
     }
 
-    writeOutputs();
-
     if (anyMoving_)
     {
         moveParticles(deltaT);
         mapParticles(true);
     }
+
+    // Loads of the step and the particle state at its end
+    writeOutputs();
 
     if (mesh_.time().writeTime())
     {

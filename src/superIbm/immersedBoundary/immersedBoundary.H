@@ -12,22 +12,27 @@ Description
     volume-fraction direct-forcing immersed boundary of Wang et al. (2025)
     in pimpleFoam's PIMPLE algorithm, coupled to libsuperDEM.
 
-    Each outer corrector, after the momentum predictor has given the unforced
-    velocity u~, the forcing (kinematic, per cell)
+    In each cell the forcing drives the fluid to the blend of eq. 2.4,
+    U = eps U_p + (1 - eps) u~, with u~ what the momentum equation would
+    give without forcing and U_p = u_p + omega_p x (x - X_p) (eq. 2.5).
+    Written into the momentum matrix A U = H + b - grad p that blend is
 
-        f = sum_p eps_p (U_p - u~) / A,     U_p = u_p + omega_p x (x - X_p)
+        (A + kappa) U = H + b - grad p + kappa U_p,  kappa = A eps/(1 - eps)
 
-    with A = UEqn.A() drives the cell to U_p* = eps_p U_p + (1 - eps_p) u~
-    (paper eq. 2.3-2.5; 1/A replaces dt so the forcing is exact for the
-    implicit operator, whatever the time scheme). The same f enters HbyA in
-    the pressure equation, so the projection sees it and no spurious flux
-    crosses the body. The force and torque on particle p are
+    i.e. an implicit source whose strength follows from eps and the
+    matrix's own diagonal A (in place of the paper's 1/dt, so it is exact
+    for the implicit operator and stable for any time step). The pressure
+    equation sees it through rAU = 1/(A + kappa) and HbyA, so the
+    projection keeps U = U_p inside the body and no spurious flux crosses
+    it. The kinematic forcing on the fluid is f = kappa (U_p - U) and the
+    force and torque on particle p (eq. 2.1, 2.6) are
 
-        F_p = -rho_f sum_c f_p,c V_c + rho_f d/dt sum_c eps_p u V_c
-        T_p = -rho_f sum_c (x_c - X_p) x f_p,c V_c + (internal fluid term)
+        F_p = -rho_f sum_c f_p,c V_c + rho_f d/dt sum_c eps_p U V_c
+        T_p = -rho_f sum_c (x_c - X_p) x f_p,c V_c + (same inner term)
 
-    (paper eq. 2.1, 2.6; the internal-fluid terms of Uhlmann 2005 / Kempe &
-    Froehlich 2012 keep moving bodies stable near density ratio 1).
+    where the inner terms (Uhlmann 2005; Kempe & Froehlich 2012) account
+    for the fluid carried inside a moving body and keep density ratios near
+    one stable. Fully covered cells use eps = 1 - maxFractionGap.
 
     Motion modes: fixed (eps computed once, no DEM), prescribed (given
     velocity and angular velocity), free (libsuperDEM: fluid load, gravity
@@ -53,6 +58,7 @@ Usage
     }
 
     volumeFraction { maxDepth 2; refineBand 1; }   // (optional)
+    maxFractionGap  1e-6;           // fully covered: eps = 1 - gap (optional)
 
     materials
     {
@@ -147,10 +153,16 @@ class immersedBoundary
         //- Forcing of each particle in its cells [m/s2]
         List<DynamicList<vector>> forcing_;
 
+        //- Diagonal of the unforced momentum matrix in covered cells [1/s]
+        scalarField diagA_;
+
+        //- Covered cells use at most eps = 1 - maxFractionGap_
+        scalar maxFractionGap_;
+
         //- Sum of the covered volume fractions (output, ParaView)
         autoPtr<volScalarField> volumeFraction_;
 
-        //- Total forcing per cell [m/s2] (enters HbyA)
+        //- Total forcing per cell [m/s2] (output)
         autoPtr<volVectorField> force_;
 
         //- Hydrodynamic force and torque on each particle [N], [N m]
@@ -224,12 +236,8 @@ public:
             return names_.size() > 0;
         }
 
-        //- Forcing after the momentum predictor: U holds the unforced
-        //  prediction u~ on entry and U_p* on exit in covered cells
-        void correctForcing(volVectorField& U, const fvVectorMatrix& UEqn);
-
-        //- Add the forcing to HbyA (pressure equation)
-        void addForcing(volVectorField& HbyA, const volScalarField& rAU) const;
+        //- Add the forcing to the momentum equation (after relax())
+        void addForcing(fvVectorMatrix& UEqn, const volVectorField& U);
 
         //- End of a fluid step: loads on the particles, particle motion,
         //  re-mapping, output

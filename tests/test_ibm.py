@@ -1,0 +1,161 @@
+"""superIbmFoam's immersed boundary: covered volume, Stokes drag against
+Zick & Homsy, serial vs 2 ranks, exact restart."""
+
+import math
+import shutil
+
+import numpy as np
+import pytest
+
+from superibm import cases
+from superibm.blockmesh import periodic_cube
+from superibm.foamio import read_internal_field
+from superibm.particles import particle_series
+from superibm.references import zick_homsy
+
+CUBE = 2.03  # periodic cube side for a d = 1 sphere: phi = 0.0626
+
+
+def stokes_case(tmp_path, n, end_time=3.0, dt=0.05, name="case"):
+    case = cases.copy_case("periodicSphereStokes", tmp_path / name)
+    (case / "system/blockMeshDict").write_text(periodic_cube(CUBE, n))
+    cases.set_entry(case / "system/controlDict", "deltaT", dt)
+    cases.set_entry(case / "system/controlDict", "endTime", end_time)
+    cases.set_entry(case / "system/controlDict", "writeFormat", "ascii")
+    cases.set_entry(case / "system/controlDict", "writeInterval", end_time)
+    cases.run(case, "blockMesh")
+    return case
+
+
+def particles_dict(entries):
+    body = "\n".join(entries)
+    return f"""FoamFile {{ version 2.0; format ascii; class dictionary; object particleProperties; }}
+rhoFluid 1;
+materials {{ solid {{ density 1000; }} }}
+particles
+{{
+{body}
+}}
+"""
+
+
+def covered_volume(case, time):
+    """sum eps V from the written ibmVolumeFraction and cell volumes."""
+    cases.run(case, "postProcess", "-func", "writeCellVolumes", "-time", time)
+    eps = read_internal_field(case / time / "ibmVolumeFraction")
+    vol = read_internal_field(case / time / "V")
+    return float((eps * vol).sum())
+
+
+# Shapes of equal volume-equivalent diameter ~1 (D/dx ~ 8 on n = 16)
+SHAPES = {
+    "sphere": ("shape sphere; diameter 1;", math.pi / 6),
+    "ellipsoid": ("shape superquadric; halfLengths (0.4 0.45 0.694); "
+                  "epsilon1 1; epsilon2 1;",
+                  4 / 3 * math.pi * 0.4 * 0.45 * 0.694),
+    "cylinder": ("shape superquadric; halfLengths (0.437 0.437 0.4365); "
+                 "epsilon1 1e-4; epsilon2 1;",
+                 None),  # closed form below
+}
+
+
+def superquadric_volume(a, b, c, e1, e2):
+    """V = 2abc e1 e2 B(e1/2 + 1, e1) B(e2/2, e2/2) (oracles.md section 4)"""
+    beta = lambda x, y: math.exp(math.lgamma(x) + math.lgamma(y) - math.lgamma(x + y))
+    return 2 * a * b * c * e1 * e2 * beta(e1 / 2 + 1, e1) * beta(e2 / 2, e2 / 2)
+
+
+@pytest.mark.parametrize("refined", [False, True], ids=["hex", "refinedPolyhedra"])
+@pytest.mark.parametrize("shape", list(SHAPES))
+def test_covered_volume(tmp_path, shape, refined):
+    case = stokes_case(tmp_path, 16, end_time=0.05)
+    if refined:
+        # refine a box through the particle: split hexes next to unsplit
+        # ones are polyhedra (hanging nodes)
+        (case / "system/topoSetDict").write_text(
+            "FoamFile { version 2.0; format ascii; class dictionary; object topoSetDict; }\n"
+            "actions ( { name box; type cellSet; action new; source boxToCell;"
+            " box (0.3 0.3 0.3) (1.2 1.9 1.5); } );\n")
+        cases.run(case, "topoSet")
+        cases.run(case, "refineMesh", "-overwrite")
+        log = cases.run(case, "checkMesh")
+        assert "polyhedra" in log.read_text()
+    text, exact = SHAPES[shape]
+    (case / "constant/particleProperties").write_text(particles_dict([
+        f"p {{ {text} material solid; position (1.015 1.03 0.99); "
+        "orientation { axis (1 2 3); angle 37; } motion fixed; }"]))
+    cases.run(case, "superIbmFoam")
+    if exact is None:
+        exact = superquadric_volume(0.437, 0.437, 0.4365, 1e-4, 1)
+        # a cylinder of radius a and length 2c as eps1 -> 0
+        assert exact == pytest.approx(math.pi * 0.437**2 * 2 * 0.4365, rel=1e-3)
+    vol = covered_volume(case, "0.05")
+    assert vol == pytest.approx(exact, rel=5e-3), f"{shape}: {vol} vs {exact}"
+
+
+def stokes_drag_factor(case):
+    s = particle_series(case, "sphere")
+    force = s["Fx"][-1]
+    # steady: the last two steps agree
+    assert abs(s["Fx"][-1] - s["Fx"][-2]) <= 1e-6 * abs(force)
+    return force / (6 * math.pi * 1.0 * 0.5 * 1e-3)
+
+
+@pytest.fixture(scope="module")
+def stokes_results(tmp_path_factory):
+    out = {}
+    for n in (16, 32):
+        case = stokes_case(tmp_path_factory.mktemp(f"stokes{n}"), n, end_time=2.0)
+        cases.run(case, "superIbmFoam")
+        out[n] = (case, stokes_drag_factor(case))
+    return out
+
+
+def test_stokes_drag_converges_to_zick_homsy(stokes_results):
+    phi = math.pi / 6 / CUBE**3
+    k_ref = zick_homsy(phi)
+    err = {n: stokes_results[n][1] / k_ref - 1 for n in stokes_results}
+    print("Stokes array K error:", {n / CUBE: e for n, e in err.items()})
+    # Measured method error of the diffuse volume-fraction forcing (first
+    # order): D/dx = 7.9 -> -12.7 %, 15.8 -> -5.6 %. Bounds just above them.
+    assert abs(err[16]) < 0.14
+    assert abs(err[32]) < 0.065
+    assert abs(err[32]) < 0.6 * abs(err[16])
+
+
+def test_two_ranks_give_serial_forces(stokes_results, tmp_path):
+    serial_case, k_serial = stokes_results[16]
+    case = stokes_case(tmp_path, 16, end_time=2.0)
+    cases.run(case, "decomposePar", "-force")
+    cases.run(case, "superIbmFoam", parallel=2)
+    k_par = stokes_drag_factor(case)
+    assert k_par == pytest.approx(k_serial, rel=1e-6)
+
+
+def test_restart_continues_exactly(tmp_path):
+    """A prescribed moving sphere (eps recomputed each step): stop at 0.25,
+    restart, and compare with the uninterrupted run."""
+    moving = particles_dict([
+        "sphere { shape sphere; diameter 1; material solid; "
+        "position (1.015 1.015 1.015); velocity (0 0 0.2); "
+        "angularVelocity (0 0 0.5); motion prescribed; }"])
+    runs = {}
+    for name in ("continuous", "restarted"):
+        case = stokes_case(tmp_path, 16, end_time=0.5, name=name)
+        cases.set_entry(case / "system/controlDict", "writeInterval", 0.25)
+        (case / "constant/particleProperties").write_text(moving)
+        if name == "restarted":
+            cases.set_entry(case / "system/controlDict", "endTime", 0.25)
+            cases.run(case, "superIbmFoam", log="log.first")
+            cases.set_entry(case / "system/controlDict", "endTime", 0.5)
+        cases.run(case, "superIbmFoam")
+        runs[name] = case
+    a = particle_series(runs["continuous"], "sphere")
+    b = particle_series(runs["restarted"], "sphere")
+    assert np.allclose(a["Time"], b["Time"])
+    assert a["z"][-1] == pytest.approx(1.015 + 0.2 * 0.5, rel=1e-12)
+    np.testing.assert_allclose(b["z"], a["z"], rtol=1e-12)
+    np.testing.assert_allclose(b["Fx"], a["Fx"], rtol=1e-6)
+    ua = read_internal_field(runs["continuous"] / "0.5" / "U")
+    ub = read_internal_field(runs["restarted"] / "0.5" / "U")
+    assert np.abs(ua - ub).max() <= 1e-8 * np.abs(ua).max()
