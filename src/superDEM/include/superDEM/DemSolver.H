@@ -1,0 +1,216 @@
+/*---------------------------------------------------------------------------*\
+Class
+    superDEM::DemSolver
+
+Description
+    Orders the pieces of one DEM step and is the interface used by the CFD
+    coupling. Per sub-step (velocity Verlet):
+        kick(dt/2) -> drift(dt) -> contact forces -> kick(dt/2)
+    Contact forces: linked-cell candidates (bounding spheres) -> oriented
+    box separating-axis test (cached axis) -> narrow phase (point, normal,
+    overlap; warm-started from the pair history) -> Hertz-Mindlin law.
+    Walls are infinite planes. Total load on particle i:
+        F = F_contact + F_external + (m - rho_f V) g      (eq. 2.9)
+        T = T_contact + T_external                      (world frame)
+    External loads (fluid force and torque about the centre, world frame)
+    are held constant over the sub-steps of one advance().
+
+    Effective radius: the sphere radius for spheres, the volume-equivalent
+    radius for any other shape (see README for why).
+
+Usage
+    superDEM::DemSolver dem;                      // owns a ParticleSystem
+    ... fill dem.system() (shapes, materials, walls, particles) ...
+    dem.setGravity(Eigen::Vector3d(0, 0, -9.81));
+    dem.setFluidDensity(1.2);
+    double dt = dem.recommendedTimeStep(1.0);     // impact speed 1 m/s
+    // every CFD step:
+    for (i...) dem.setExternalForceTorque(i, Ffluid[i], Tfluid[i]);
+    dem.advance(dtCfd/nSub, nSub);
+    const superDEM::ParticleState& p = dem.system().particles();
+
+SourceFiles
+    DemSolver.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef superDEM_DemSolver_H
+#define superDEM_DemSolver_H
+
+#include "superDEM/BroadPhase.H"
+#include "superDEM/ContactLaw.H"
+#include "superDEM/NarrowPhase.H"
+#include "superDEM/NeighbourSearch.H"
+#include "superDEM/ParticleSystem.H"
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace superDEM
+{
+
+//- Time scales limiting the DEM step
+struct TimeStepReport
+{
+    //- Smallest Rayleigh time over the particles [s]
+    double rayleigh;
+    //- Smallest Hertz contact duration at the given impact speed [s]
+    double hertz;
+    //- Largest peak overlap at that speed relative to the smallest half-length
+    double relativeOverlap;
+    //- min(0.2 rayleigh, hertz/50) [s]
+    double recommended;
+};
+
+//- Counters of the last force evaluation
+struct SolverStatistics
+{
+    std::size_t candidatePairs;
+    std::size_t obbRejected;
+    std::size_t particleContacts;
+    std::size_t wallContacts;
+    std::size_t notConverged;
+    //- Largest overlap / (min half-length of the smaller body)
+    double maxRelativeOverlap;
+};
+
+
+class DemSolver
+{
+public:
+
+    // Constructors
+
+        DemSolver();
+        explicit DemSolver(const ParticleSystem& system);
+
+
+    // Set-up
+
+        ParticleSystem& system() { return system_; }
+        const ParticleSystem& system() const { return system_; }
+
+        void setGravity(const Eigen::Vector3d& g) { gravity_ = g; }
+        const Eigen::Vector3d& gravity() const { return gravity_; }
+
+        //- Fluid density for buoyancy (eq. 2.9); 0 by default
+        void setFluidDensity(double rho);
+        double fluidDensity() const { return fluidDensity_; }
+
+        //- Clamp normal contact forces at zero (default false)
+        void setLimitAttraction(bool on) { limitAttraction_ = on; }
+
+        NarrowPhaseSettings& narrowPhaseSettings() { return narrow_; }
+
+
+    // Coupling interface
+
+        //- External force and torque (world frame, about the centre) on
+        //  particle i, held until changed
+        void setExternalForceTorque
+        (
+            std::size_t i,
+            const Eigen::Vector3d& F,
+            const Eigen::Vector3d& T
+        );
+
+        //- Zero all external loads
+        void clearExternalLoads();
+
+        //- Velocity and (world) angular velocity of a Prescribed particle
+        void setPrescribedMotion
+        (
+            std::size_t i,
+            const Eigen::Vector3d& v,
+            const Eigen::Vector3d& omega
+        );
+
+        //- Advance nSubSteps steps of size dt (throws on dt <= 0)
+        void advance(double dt, int nSubSteps = 1);
+
+        //- Call after editing positions/orientations directly
+        void invalidateForces() { forcesValid_ = false; }
+
+        //- Simulated time
+        double time() const { return time_; }
+
+
+    // Forces and diagnostics
+
+        //- Evaluate contact forces for the current state (dt is used for
+        //  the tangential spring increment)
+        void computeForces(double dt);
+
+        //- Total force on particle i (contact + external + gravity/buoyancy)
+        Eigen::Vector3d totalForce(std::size_t i) const;
+
+        //- Total torque on particle i (world frame)
+        Eigen::Vector3d totalTorque(std::size_t i) const;
+
+        //- Time scales at the given impact speed (needs >= 1 particle)
+        TimeStepReport timeStep(double impactSpeed) const;
+
+        //- timeStep(impactSpeed).recommended
+        double recommendedTimeStep(double impactSpeed) const;
+
+        //- Effective contact radius used for particle i
+        double contactRadius(std::size_t i) const;
+
+        //- Gravitational (incl. buoyancy) potential energy of free particles
+        double potentialEnergy() const;
+
+        //- Counters of the last force evaluation
+        const SolverStatistics& statistics() const { return stats_; }
+
+        //- Number of pair/wall records in the contact history
+        std::size_t historySize() const { return history_.size(); }
+
+
+private:
+
+    //- Per-pair (or particle-wall) history
+    struct ContactRecord
+    {
+        Eigen::Vector3d xi;
+        Eigen::Vector3d normal;
+        bool touching;
+        bool visited;
+    };
+
+    static std::uint64_t pairKey(std::size_t i, std::size_t j);
+    static std::uint64_t wallKey(std::size_t i, std::size_t w);
+
+    //- Apply the law for a detected contact between i and j (j < 0: wall w)
+    void applyContact
+    (
+        std::size_t i,
+        long j,
+        std::size_t wall,
+        const ContactGeometry& g,
+        std::uint64_t key,
+        double dt
+    );
+
+    OrientedBox box(std::size_t i) const;
+
+    ParticleSystem system_;
+    Eigen::Vector3d gravity_;
+    double fluidDensity_;
+    bool limitAttraction_;
+    NarrowPhaseSettings narrow_;
+    NeighbourSearch neighbours_;
+    BroadPhase broad_;
+    std::unordered_map<std::uint64_t, ContactRecord> history_;
+    SolverStatistics stats_;
+    bool forcesValid_;
+    double time_;
+    std::vector<Eigen::Vector3d> xCache_;
+    std::vector<double> rCache_;
+};
+
+} // End namespace superDEM
+
+#endif

@@ -1,0 +1,80 @@
+/*---------------------------------------------------------------------------*\
+Class
+    superDEM::Integrator
+
+Description
+    Time integration kernels: force -> motion, one particle index at a time.
+    A step is kick(dt/2) - drift(dt) - [new forces] - kick(dt/2)
+    (velocity Verlet), which is exact for constant acceleration.
+
+    Translation: v += h F/m, x += dt v.
+    Rotation: the kick adds h*torque to the angular momentum (world frame).
+    The drift solves the torque-free Euler equations in the body frame,
+        dPi/dt = Pi x (I^-1 Pi),  Pi = body angular momentum,
+    including the gyroscopic term, with the implicit midpoint rule. That
+    rule conserves every quadratic invariant, so the rotational energy
+    Pi.I^-1.Pi/2 and |Pi| = |L| are conserved to round-off for any step;
+    the orientation is advanced by the exact exponential of the midpoint
+    body angular velocity, so the quaternion stays normalised.
+
+    Fixed particles never move and have zero velocity; Prescribed particles
+    move with their prescribed velocity and (world) angular velocity and
+    ignore forces.
+
+Usage
+    superDEM::Integrator::kick(state, i, F, T, 0.5*dt);
+    superDEM::Integrator::drift(state, i, dt);
+    // ... recompute forces ...
+    superDEM::Integrator::kick(state, i, F, T, 0.5*dt);
+
+SourceFiles
+    Integrator.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef superDEM_Integrator_H
+#define superDEM_Integrator_H
+
+#include "superDEM/ParticleSystem.H"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace superDEM
+{
+
+class Integrator
+{
+public:
+
+    //- Velocity update with total force F and torque T (world) over time h
+    static void kick
+    (
+        ParticleState& p,
+        std::size_t i,
+        const Eigen::Vector3d& F,
+        const Eigen::Vector3d& T,
+        double h
+    );
+
+    //- Position and orientation update over dt (torque-free rotation)
+    static void drift(ParticleState& p, std::size_t i, double dt);
+
+    //- Torque-free rigid-body rotation over dt by the implicit midpoint rule
+    //  in the body frame. q: body -> world; omegaWorld updated in place;
+    //  I: principal moments. Returns the number of fixed-point iterations.
+    static int freeRotation
+    (
+        Eigen::Quaterniond& q,
+        Eigen::Vector3d& omegaWorld,
+        const Eigen::Vector3d& I,
+        double dt
+    );
+
+    //- Quaternion of the rotation by the vector theta (axis * angle)
+    static Eigen::Quaterniond rotationQuaternion(const Eigen::Vector3d& theta);
+};
+
+} // End namespace superDEM
+
+#endif

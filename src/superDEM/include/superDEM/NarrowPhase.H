@@ -1,0 +1,155 @@
+/*---------------------------------------------------------------------------*\
+Description
+    Narrow-phase contact detection: geometry in, (contact point, unit
+    normal, overlap) out. No forces here; a contact law consumes the
+    ContactGeometry. Normals point from body A to body B (for walls: from
+    the particle into the wall, i.e. minus the wall normal).
+
+    - sphere-sphere and sphere-plane: exact closed forms.
+    - superquadric-plane: exact depth from the support function (deepest
+      point along minus the wall normal). For blocky shapes
+      (min(eps1, eps2) < blockyThreshold) the contact point is moved to the
+      depth-weighted centroid of the penetrating surface samples, so a flat
+      face resting on a wall is loaded at its centre instead of at whichever
+      corner is lowest by round-off.
+    - superquadric-superquadric: for convex bodies the penetration depth is
+        delta = min over unit n of  h_A(n) + h_B(-n),
+      with h the world support functions (n from A to B; delta(n) < 0 on
+      some n proves separation along that axis). The gradient of delta on
+      the sphere is the tangential part of s_A(n) - s_B(-n) (support
+      points), so the optimum is the common-normal configuration. We
+      minimise delta(n) by a damped Newton iteration in the tangent plane
+      (Hessian by central differences of the support points, Armijo line
+      search), warm-started from last step's normal; for a new contact the
+      start is the best of the centre line and the six oriented face axes
+      of A and B. The contact point is the midpoint of the two deepest
+      points s_A(n), s_B(-n).
+
+Usage
+    superDEM::BodyPose A(shapeA, xA, RA), B(shapeB, xB, RB);
+    superDEM::ContactGeometry g = superDEM::bodyBody(A, B, &lastNormal);
+    if (g.touching) { law(g.point, g.normal, g.overlap, ...); }
+
+SourceFiles
+    NarrowPhase.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef superDEM_NarrowPhase_H
+#define superDEM_NarrowPhase_H
+
+#include "superDEM/ParticleSystem.H"
+#include "superDEM/Superquadric.H"
+
+#include <Eigen/Core>
+
+namespace superDEM
+{
+
+//- Placement of a shape in the world
+struct BodyPose
+{
+    //- Shape (not owned)
+    const Superquadric* shape;
+    //- Centre
+    Eigen::Vector3d position;
+    //- Rotation body -> world
+    Eigen::Matrix3d rotation;
+
+    BodyPose
+    (
+        const Superquadric& s,
+        const Eigen::Vector3d& x,
+        const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity()
+    )
+    :
+        shape(&s), position(x), rotation(R)
+    {}
+
+    //- World-frame point of the body farthest along world direction d
+    Eigen::Vector3d supportPoint(const Eigen::Vector3d& d) const
+    {
+        return position + rotation*shape->supportPoint(rotation.transpose()*d);
+    }
+};
+
+
+//- Result of a narrow-phase test
+struct ContactGeometry
+{
+    //- True when the bodies overlap
+    bool touching;
+    //- Contact point (midway between the surfaces) [m]
+    Eigen::Vector3d point;
+    //- Unit normal from A to B
+    Eigen::Vector3d normal;
+    //- Overlap depth (>0 touching; <=0 a separation bound along normal)
+    double overlap;
+    //- Newton iterations used (0 for closed forms)
+    int iterations;
+    //- True if the iteration met its tolerance (always for closed forms)
+    bool converged;
+
+    ContactGeometry()
+    :
+        touching(false),
+        point(Eigen::Vector3d::Zero()),
+        normal(Eigen::Vector3d::UnitZ()),
+        overlap(0.0),
+        iterations(0),
+        converged(true)
+    {}
+};
+
+
+//- Tuning of the iterative narrow phase
+struct NarrowPhaseSettings
+{
+    //- Tangential misalignment tolerance relative to the body size
+    double tolerance;
+    //- Maximum Newton iterations
+    int maxIterations;
+    //- Shapes with min(eps1, eps2) below this use the flat-contact centroid
+    double blockyThreshold;
+
+    NarrowPhaseSettings()
+    :
+        tolerance(1e-9), maxIterations(40), blockyThreshold(0.7)
+    {}
+};
+
+
+//- Two spheres (exact)
+ContactGeometry sphereSphere
+(
+    const Eigen::Vector3d& xA, double rA,
+    const Eigen::Vector3d& xB, double rB
+);
+
+//- Sphere and plane (exact)
+ContactGeometry spherePlane(const Eigen::Vector3d& x, double r, const PlaneWall& w);
+
+//- Any superquadric and a plane (exact depth via the support function)
+ContactGeometry bodyPlane
+(
+    const BodyPose& A,
+    const PlaneWall& w,
+    const NarrowPhaseSettings& s = NarrowPhaseSettings()
+);
+
+//- Overlap of the projections of A and B on direction n (A -> B):
+//  h_A(n) + h_B(-n); its minimum over n is the penetration depth
+double projectedOverlap(const BodyPose& A, const BodyPose& B, const Eigen::Vector3d& n);
+
+//- Two superquadrics (sphere-sphere fast path), optionally warm-started
+ContactGeometry bodyBody
+(
+    const BodyPose& A,
+    const BodyPose& B,
+    const Eigen::Vector3d* warmNormal = nullptr,
+    const NarrowPhaseSettings& s = NarrowPhaseSettings()
+);
+
+} // End namespace superDEM
+
+#endif

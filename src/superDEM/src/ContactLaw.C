@@ -1,0 +1,120 @@
+// Hertz-Mindlin contact law (see ContactLaw.H)
+
+#include "superDEM/ContactLaw.H"
+
+#include <algorithm>
+#include <cmath>
+
+namespace superDEM
+{
+
+namespace
+{
+const double sqrt5over6 = std::sqrt(5.0/6.0);
+}
+
+
+HertzMindlinParameters HertzMindlin::parameters
+(
+    const Material& a,
+    const Material& b,
+    const PairProperties& pair,
+    bool limitAttraction
+)
+{
+    HertzMindlinParameters p;
+    p.youngsModulus = effectiveYoungsModulus(a, b);
+    p.shearModulus = effectiveShearModulus(a, b);
+    p.beta = dampingRatioFromRestitution(pair.restitution);
+    p.friction = pair.friction;
+    p.rollingFriction = pair.rollingFriction;
+    p.limitAttraction = limitAttraction;
+    return p;
+}
+
+
+Eigen::Vector3d HertzMindlin::rollingTorque
+(
+    double muR,
+    double rEff,
+    double normalForce,
+    const Eigen::Vector3d& omegaRel,
+    double iEff,
+    double dt
+)
+{
+    const double w = omegaRel.norm();
+    if (!(muR > 0.0) || !(normalForce > 0.0) || !(w > 0.0)) return Eigen::Vector3d::Zero();
+    const double mag = std::min(muR*rEff*normalForce, iEff*w/dt);
+    return -mag/w*omegaRel;
+}
+
+
+double HertzMindlin::hertzForce(double eEff, double rEff, double delta)
+{
+    return 4.0/3.0*eEff*std::sqrt(rEff)*delta*std::sqrt(delta);
+}
+
+
+double HertzMindlin::normalDamping
+(
+    double beta, double eEff, double rEff, double mEff, double delta
+)
+{
+    const double Sn = 2.0*eEff*std::sqrt(rEff*delta);
+    return -2.0*sqrt5over6*beta*std::sqrt(Sn*mEff);
+}
+
+
+ContactForce HertzMindlin::force
+(
+    const HertzMindlinParameters& prm,
+    const Eigen::Vector3d& n,
+    double delta,
+    const Eigen::Vector3d& uRel,
+    double rEff,
+    double mEff,
+    double dt,
+    Eigen::Vector3d& xi
+)
+{
+    ContactForce out;
+    const double sqrtRd = std::sqrt(rEff*delta);
+    const double Sn = 2.0*prm.youngsModulus*sqrtRd;
+    const double St = 8.0*prm.shearModulus*sqrtRd;
+    const double etaN = -2.0*sqrt5over6*prm.beta*std::sqrt(Sn*mEff);
+    const double etaT = -2.0*sqrt5over6*prm.beta*std::sqrt(St*mEff);
+
+    const double un = uRel.dot(n);
+    const Eigen::Vector3d ut = uRel - un*n;
+
+    double Fn = hertzForce(prm.youngsModulus, rEff, delta) - etaN*un;
+    if (prm.limitAttraction && Fn < 0.0) Fn = 0.0;
+
+    // Keep the spring in the current tangent plane, preserving its length
+    const double len0 = xi.norm();
+    xi -= xi.dot(n)*n;
+    const double len1 = xi.norm();
+    if (len1 > 0.0) xi *= len0/len1;
+    xi += dt*ut;
+
+    Eigen::Vector3d Ft = -St*xi - etaT*ut;
+    // Coulomb cap on the repulsive part only: an attractive (damping-
+    // dominated) normal force at the end of a contact carries no friction
+    const double cap = prm.friction*std::max(Fn, 0.0);
+    const double ftMag = Ft.norm();
+    out.sliding = false;
+    if (ftMag > cap)
+    {
+        Ft *= (ftMag > 0.0 ? cap/ftMag : 0.0);
+        xi = (St > 0.0) ? Eigen::Vector3d(-(Ft + etaT*ut)/St) : Eigen::Vector3d::Zero();
+        out.sliding = true;
+    }
+
+    out.normalForce = Fn;
+    out.tangentialForce = Ft;
+    out.force = Fn*n + Ft;
+    return out;
+}
+
+} // End namespace superDEM

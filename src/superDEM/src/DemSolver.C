@@ -1,0 +1,399 @@
+// DEM step ordering and coupling interface (see DemSolver.H)
+
+#include "superDEM/DemSolver.H"
+#include "superDEM/Integrator.H"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace superDEM
+{
+
+namespace
+{
+
+inline double minHalfLength(const Superquadric& s)
+{
+    return std::min(s.a(), std::min(s.b(), s.c()));
+}
+
+inline double massForContact(const ParticleState& p, std::size_t i)
+{
+    return p.mode[i] == MotionMode::Free ? p.mass[i] : -1.0;   // -1: infinite
+}
+
+} // anonymous namespace
+
+
+DemSolver::DemSolver()
+:
+    system_(),
+    gravity_(Eigen::Vector3d::Zero()),
+    fluidDensity_(0.0),
+    limitAttraction_(false),
+    stats_(),
+    forcesValid_(false),
+    time_(0.0)
+{}
+
+
+DemSolver::DemSolver(const ParticleSystem& system)
+:
+    DemSolver()
+{
+    system_ = system;
+}
+
+
+void DemSolver::setFluidDensity(double rho)
+{
+    if (!(rho >= 0.0) || !std::isfinite(rho))
+    {
+        throw std::invalid_argument("DemSolver: fluid density must be >= 0");
+    }
+    fluidDensity_ = rho;
+}
+
+
+void DemSolver::setExternalForceTorque
+(
+    std::size_t i,
+    const Eigen::Vector3d& F,
+    const Eigen::Vector3d& T
+)
+{
+    ParticleState& p = system_.particles();
+    if (i >= p.size()) throw std::out_of_range("DemSolver: particle index out of range");
+    p.externalForce[i] = F;
+    p.externalTorque[i] = T;
+}
+
+
+void DemSolver::clearExternalLoads()
+{
+    ParticleState& p = system_.particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        p.externalForce[i].setZero();
+        p.externalTorque[i].setZero();
+    }
+}
+
+
+void DemSolver::setPrescribedMotion
+(
+    std::size_t i,
+    const Eigen::Vector3d& v,
+    const Eigen::Vector3d& omega
+)
+{
+    ParticleState& p = system_.particles();
+    if (i >= p.size()) throw std::out_of_range("DemSolver: particle index out of range");
+    p.prescribedVelocity[i] = v;
+    p.prescribedOmega[i] = omega;
+}
+
+
+Eigen::Vector3d DemSolver::totalForce(std::size_t i) const
+{
+    const ParticleState& p = system_.particles();
+    const double V = system_.particleShape(i).volume();
+    return p.force[i] + p.externalForce[i] + (p.mass[i] - fluidDensity_*V)*gravity_;
+}
+
+
+Eigen::Vector3d DemSolver::totalTorque(std::size_t i) const
+{
+    const ParticleState& p = system_.particles();
+    return p.torque[i] + p.externalTorque[i];
+}
+
+
+double DemSolver::contactRadius(std::size_t i) const
+{
+    const Superquadric& s = system_.particleShape(i);
+    return s.isSphere() ? s.a() : 0.5*s.volumeEquivalentDiameter();
+}
+
+
+double DemSolver::potentialEnergy() const
+{
+    const ParticleState& p = system_.particles();
+    double e = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (p.mode[i] != MotionMode::Free) continue;
+        const double V = system_.particleShape(i).volume();
+        e -= (p.mass[i] - fluidDensity_*V)*gravity_.dot(p.position[i]);
+    }
+    return e;
+}
+
+
+std::uint64_t DemSolver::pairKey(std::size_t i, std::size_t j)
+{
+    return (static_cast<std::uint64_t>(i) << 32) | static_cast<std::uint64_t>(j);
+}
+
+
+std::uint64_t DemSolver::wallKey(std::size_t i, std::size_t w)
+{
+    return (static_cast<std::uint64_t>(i) << 32) | (0x80000000ull | w);
+}
+
+
+OrientedBox DemSolver::box(std::size_t i) const
+{
+    OrientedBox b;
+    b.centre = system_.particles().position[i];
+    b.axes = system_.rotation(i);
+    b.halfExtents = system_.particleShape(i).halfExtents();
+    return b;
+}
+
+
+void DemSolver::applyContact
+(
+    std::size_t i,
+    long j,
+    std::size_t wall,
+    const ContactGeometry& g,
+    std::uint64_t key,
+    double dt
+)
+{
+    ParticleState& p = system_.particles();
+    const MaterialTable& mt = system_.materials();
+
+    const int matI = p.material[i];
+    const int matJ = (j >= 0) ? p.material[j] : system_.walls()[wall].material;
+    const HertzMindlinParameters prm = HertzMindlin::parameters
+    (
+        mt.material(matI), mt.material(matJ), mt.pair(matI, matJ), limitAttraction_
+    );
+
+    const Eigen::Vector3d rI = g.point - p.position[i];
+    const Eigen::Vector3d vI = p.velocity[i] + p.omega[i].cross(rI);
+    Eigen::Vector3d vJ = Eigen::Vector3d::Zero();
+    Eigen::Vector3d rJ = Eigen::Vector3d::Zero();
+    double rEff = contactRadius(i);
+    double mEff = massForContact(p, i);
+    if (j >= 0)
+    {
+        rJ = g.point - p.position[j];
+        vJ = p.velocity[j] + p.omega[j].cross(rJ);
+        rEff = effectiveRadius(rEff, contactRadius(j));
+        mEff = effectiveMass(mEff, massForContact(p, j));
+    }
+    if (!(mEff > 0.0)) return;   // two bodies of infinite mass
+
+    ContactRecord& rec = history_[key];
+    if (!rec.touching) rec.xi.setZero();
+    rec.touching = true;
+    rec.visited = true;
+    rec.normal = g.normal;
+
+    // Law: body A = i, body B = j (or the wall); force returned acts on B
+    const ContactForce f = HertzMindlin::force
+    (
+        prm, g.normal, g.overlap, vJ - vI, rEff, mEff, dt, rec.xi
+    );
+
+    p.force[i] -= f.force;
+    p.torque[i] += rI.cross(-f.force);
+    if (j >= 0)
+    {
+        p.force[j] += f.force;
+        p.torque[j] += rJ.cross(f.force);
+    }
+
+    if (prm.rollingFriction > 0.0)
+    {
+        const Eigen::Vector3d wRel = p.omega[i] - (j >= 0 ? p.omega[j] : Eigen::Vector3d::Zero());
+        double iEff = p.mode[i] == MotionMode::Free ? p.inertia[i].minCoeff() : 1e300;
+        if (j >= 0 && p.mode[j] == MotionMode::Free) iEff = std::min(iEff, p.inertia[j].minCoeff());
+        const Eigen::Vector3d M = HertzMindlin::rollingTorque
+        (
+            prm.rollingFriction, rEff, f.normalForce, wRel, 0.5*iEff, dt
+        );
+        p.torque[i] += M;
+        if (j >= 0) p.torque[j] -= M;
+    }
+}
+
+
+void DemSolver::computeForces(double dt)
+{
+    ParticleState& p = system_.particles();
+    const std::size_t n = p.size();
+    stats_ = SolverStatistics();
+
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        p.force[i].setZero();
+        p.torque[i].setZero();
+    }
+    for (auto& kv : history_) kv.second.visited = false;
+
+    // ---- particle pairs
+    xCache_.assign(p.position.begin(), p.position.end());
+    rCache_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) rCache_[i] = system_.particleShape(i).boundingRadius();
+    neighbours_.build(xCache_, rCache_, 0.0);
+    broad_.beginStep();
+
+    for (const NeighbourSearch::Pair& pr : neighbours_.pairs())
+    {
+        const std::size_t i = pr.first, j = pr.second;
+        if (p.mode[i] != MotionMode::Free && p.mode[j] != MotionMode::Free) continue;
+        ++stats_.candidatePairs;
+        const Superquadric& si = system_.particleShape(i);
+        const Superquadric& sj = system_.particleShape(j);
+        const std::uint64_t key = pairKey(i, j);
+
+        ContactGeometry g;
+        if (si.isSphere() && sj.isSphere())
+        {
+            g = sphereSphere(p.position[i], si.a(), p.position[j], sj.a());
+        }
+        else
+        {
+            if (!broad_.mayTouch(key, box(i), box(j)))
+            {
+                ++stats_.obbRejected;
+                continue;
+            }
+            auto it = history_.find(key);
+            const Eigen::Vector3d* warm = (it != history_.end()) ? &it->second.normal : nullptr;
+            const BodyPose A(si, p.position[i], system_.rotation(i));
+            const BodyPose B(sj, p.position[j], system_.rotation(j));
+            g = bodyBody(A, B, warm, narrow_);
+            if (!g.converged) ++stats_.notConverged;
+            if (!g.touching)
+            {
+                // Remember the normal for the warm start, no spring
+                ContactRecord& rec = history_[key];
+                rec.normal = g.normal;
+                rec.xi.setZero();
+                rec.touching = false;
+                rec.visited = true;
+            }
+        }
+        if (!g.touching) continue;
+        ++stats_.particleContacts;
+        stats_.maxRelativeOverlap = std::max
+        (
+            stats_.maxRelativeOverlap,
+            g.overlap/std::min(minHalfLength(si), minHalfLength(sj))
+        );
+        applyContact(i, static_cast<long>(j), 0, g, key, dt);
+    }
+
+    // ---- walls
+    const std::vector<PlaneWall>& walls = system_.walls();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (p.mode[i] != MotionMode::Free) continue;
+        const Superquadric& si = system_.particleShape(i);
+        for (std::size_t w = 0; w < walls.size(); ++w)
+        {
+            if (walls[w].signedDistance(p.position[i]) >= si.boundingRadius()) continue;
+            const ContactGeometry g = bodyPlane
+            (
+                BodyPose(si, p.position[i], system_.rotation(i)), walls[w], narrow_
+            );
+            if (!g.touching) continue;
+            ++stats_.wallContacts;
+            stats_.maxRelativeOverlap =
+                std::max(stats_.maxRelativeOverlap, g.overlap/minHalfLength(si));
+            applyContact(i, -1, w, g, wallKey(i, w), dt);
+        }
+    }
+
+    // ---- forget pairs not seen in this evaluation
+    for (auto it = history_.begin(); it != history_.end();)
+    {
+        if (!it->second.visited) it = history_.erase(it);
+        else ++it;
+    }
+    forcesValid_ = true;
+}
+
+
+void DemSolver::advance(double dt, int nSubSteps)
+{
+    if (!(dt > 0.0) || !std::isfinite(dt))
+    {
+        std::ostringstream os;
+        os << "DemSolver::advance: time step dt = " << dt << " must be positive";
+        throw std::invalid_argument(os.str());
+    }
+    if (nSubSteps < 1)
+    {
+        throw std::invalid_argument("DemSolver::advance: nSubSteps must be >= 1");
+    }
+    ParticleState& p = system_.particles();
+    const std::size_t n = p.size();
+    for (int s = 0; s < nSubSteps; ++s)
+    {
+        if (!forcesValid_) computeForces(dt);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt);
+            Integrator::drift(p, i, dt);
+        }
+        computeForces(dt);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt);
+        }
+        time_ += dt;
+    }
+}
+
+
+TimeStepReport DemSolver::timeStep(double impactSpeed) const
+{
+    const ParticleState& p = system_.particles();
+    if (p.size() == 0) throw std::logic_error("DemSolver::timeStep: no particles");
+    if (!(impactSpeed > 0.0)) throw std::invalid_argument("DemSolver::timeStep: impact speed must be > 0");
+    const MaterialTable& mt = system_.materials();
+    TimeStepReport r;
+    r.rayleigh = std::numeric_limits<double>::max();
+    r.hertz = std::numeric_limits<double>::max();
+    r.relativeOverlap = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const Superquadric& s = system_.particleShape(i);
+        const Material& m = mt.material(p.material[i]);
+        const double R = contactRadius(i);
+        const double hMin = minHalfLength(s);
+        r.rayleigh = std::min(r.rayleigh, rayleighTime(hMin, m));
+
+        // particle-particle (identical partner) and particle-wall
+        const double Epp = effectiveYoungsModulus(m, m);
+        r.hertz = std::min(r.hertz, hertzContactTime(0.5*p.mass[i], 0.5*R, Epp, impactSpeed));
+        r.relativeOverlap = std::max(r.relativeOverlap,
+            hertzMaxOverlap(0.5*p.mass[i], 0.5*R, Epp, impactSpeed)/hMin);
+        for (const PlaneWall& w : system_.walls())
+        {
+            const double Epw = effectiveYoungsModulus(m, mt.material(w.material));
+            r.hertz = std::min(r.hertz, hertzContactTime(p.mass[i], R, Epw, impactSpeed));
+            r.relativeOverlap = std::max(r.relativeOverlap,
+                hertzMaxOverlap(p.mass[i], R, Epw, impactSpeed)/hMin);
+        }
+    }
+    r.recommended = std::min(0.2*r.rayleigh, r.hertz/50.0);
+    return r;
+}
+
+
+double DemSolver::recommendedTimeStep(double impactSpeed) const
+{
+    return timeStep(impactSpeed).recommended;
+}
+
+} // End namespace superDEM

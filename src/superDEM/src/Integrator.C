@@ -1,0 +1,107 @@
+// Velocity-Verlet translation and implicit-midpoint free rotation
+// (see Integrator.H)
+
+#include "superDEM/Integrator.H"
+
+#include <cmath>
+
+namespace superDEM
+{
+
+Eigen::Quaterniond Integrator::rotationQuaternion(const Eigen::Vector3d& theta)
+{
+    const double angle = theta.norm();
+    if (angle < 1e-300) return Eigen::Quaterniond::Identity();
+    const double half = 0.5*angle;
+    // sin(x)/x with a series near zero to keep full accuracy
+    const double s = (half < 1e-4) ? 0.5*(1.0 - half*half/6.0) : std::sin(half)/angle;
+    return Eigen::Quaterniond(std::cos(half), s*theta.x(), s*theta.y(), s*theta.z());
+}
+
+
+void Integrator::kick
+(
+    ParticleState& p,
+    std::size_t i,
+    const Eigen::Vector3d& F,
+    const Eigen::Vector3d& T,
+    double h
+)
+{
+    switch (p.mode[i])
+    {
+        case MotionMode::Fixed:
+            p.velocity[i].setZero();
+            p.omega[i].setZero();
+            return;
+        case MotionMode::Prescribed:
+            p.velocity[i] = p.prescribedVelocity[i];
+            p.omega[i] = p.prescribedOmega[i];
+            return;
+        case MotionMode::Free:
+            break;
+    }
+    p.velocity[i] += (h/p.mass[i])*F;
+
+    // Angular momentum kick in the body frame: I dw_b = h R^T T
+    const Eigen::Matrix3d R = rotationMatrix(p.orientation[i]);
+    Eigen::Vector3d wb = R.transpose()*p.omega[i];
+    wb += (h*(R.transpose()*T)).cwiseQuotient(p.inertia[i]);
+    p.omega[i] = R*wb;
+}
+
+
+int Integrator::freeRotation
+(
+    Eigen::Quaterniond& q,
+    Eigen::Vector3d& omegaWorld,
+    const Eigen::Vector3d& I,
+    double dt
+)
+{
+    const Eigen::Matrix3d R = rotationMatrix(q);
+    const Eigen::Vector3d pi0 = I.cwiseProduct(R.transpose()*omegaWorld);
+    const double scale = pi0.norm();
+    if (scale == 0.0) return 0;
+
+    // Implicit midpoint: pi1 = pi0 + dt * pim x (I^-1 pim), pim = (pi0+pi1)/2
+    Eigen::Vector3d pi1 = pi0 + dt*pi0.cross(pi0.cwiseQuotient(I));
+    int it = 0;
+    for (; it < 100; ++it)
+    {
+        const Eigen::Vector3d pim = 0.5*(pi0 + pi1);
+        const Eigen::Vector3d next = pi0 + dt*pim.cross(pim.cwiseQuotient(I));
+        const double change = (next - pi1).norm();
+        pi1 = next;
+        if (change <= 1e-16*scale) break;
+    }
+    const Eigen::Vector3d wm = (0.5*(pi0 + pi1)).cwiseQuotient(I);
+
+    // Body-frame increment: q1 = q0 * exp(dt wm / 2)
+    q = (q*rotationQuaternion(dt*wm)).normalized();
+    omegaWorld = rotationMatrix(q)*pi1.cwiseQuotient(I);
+    return it + 1;
+}
+
+
+void Integrator::drift(ParticleState& p, std::size_t i, double dt)
+{
+    switch (p.mode[i])
+    {
+        case MotionMode::Fixed:
+            return;
+        case MotionMode::Prescribed:
+            p.position[i] += dt*p.prescribedVelocity[i];
+            p.orientation[i] =
+                (rotationQuaternion(dt*p.prescribedOmega[i])*p.orientation[i]).normalized();
+            p.velocity[i] = p.prescribedVelocity[i];
+            p.omega[i] = p.prescribedOmega[i];
+            return;
+        case MotionMode::Free:
+            break;
+    }
+    p.position[i] += dt*p.velocity[i];
+    freeRotation(p.orientation[i], p.omega[i], p.inertia[i], dt);
+}
+
+} // End namespace superDEM

@@ -1,0 +1,231 @@
+// Hertz-Mindlin law: analytic forces (sphere-sphere, sphere-plane),
+// restitution of head-on and wall impacts, sliding and rolling regimes
+// of frictional contact, time-step report.
+
+#include "superDEM/ContactLaw.H"
+#include "superDEM/DemSolver.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+using namespace superDEM;
+using Eigen::Vector3d;
+
+namespace
+{
+
+const double R = 3.6e-3, rho = 772.5, E = 1e7, nu = 0.3;
+
+struct Bench
+{
+    DemSolver dem;
+    int mat;
+    int sphere;
+};
+
+void init(Bench& s, double e, double mu)
+{
+    s.sphere = s.dem.system().addShape(Superquadric::sphere(R));
+    s.mat = s.dem.system().materials().addMaterial(Material(rho, E, nu));
+    s.dem.system().materials().setPair(s.mat, s.mat, e, mu);
+}
+
+double measuredRestitutionPair(double e, double v, double* contactTime = nullptr)
+{
+    Bench s;
+    init(s, e, 0.4);
+    ParticleSystem& ps = s.dem.system();
+    ps.addParticle(s.sphere, s.mat, Vector3d(0, 0, 0), Eigen::Quaterniond::Identity(), Vector3d(v, 0, 0));
+    ps.addParticle(s.sphere, s.mat, Vector3d(2*R + 1e-6, 0, 0), Eigen::Quaterniond::Identity(), Vector3d(-v, 0, 0));
+    const double dt = s.dem.recommendedTimeStep(2*v);
+    double tStart = -1, tEnd = -1;
+    for (int k = 0; k < 200000; ++k)
+    {
+        s.dem.advance(dt, 1);
+        const bool c = s.dem.statistics().particleContacts > 0;
+        if (c && tStart < 0) tStart = s.dem.time();
+        if (!c && tStart >= 0) { tEnd = s.dem.time(); break; }
+    }
+    if (contactTime) *contactTime = tEnd - tStart;
+    const ParticleState& p = ps.particles();
+    return (p.velocity[1].x() - p.velocity[0].x())/(2*v);
+}
+
+double measuredRestitutionWall(double e, double v, bool limit = false)
+{
+    Bench s;
+    init(s, e, 0.3);
+    ParticleSystem& ps = s.dem.system();
+    ps.addWall(PlaneWall(Vector3d::Zero(), Vector3d::UnitZ(), s.mat));
+    ps.addParticle(s.sphere, s.mat, Vector3d(0, 0, R + 1e-6), Eigen::Quaterniond::Identity(), Vector3d(0, 0, -v));
+    s.dem.setLimitAttraction(limit);
+    const double dt = s.dem.recommendedTimeStep(v);
+    bool touched = false;
+    for (int k = 0; k < 200000; ++k)
+    {
+        s.dem.advance(dt, 1);
+        const bool c = s.dem.statistics().wallContacts > 0;
+        touched = touched || c;
+        if (touched && !c) break;
+    }
+    return ps.particles().velocity[0].z()/v;
+}
+
+} // anonymous namespace
+
+
+TEST(ContactLaw, SphereSphereHertzForceExact)
+{
+    Bench s;
+    init(s, 0.5, 0.4);
+    ParticleSystem& ps = s.dem.system();
+    const Vector3d dir = Vector3d(1, -2, 0.5).normalized();
+    const double delta = 1e-5;
+    const Vector3d uA(0.01, 0.02, -0.03), uB(-0.02, 0.0, 0.01);
+    ps.addParticle(s.sphere, s.mat, Vector3d(0.1, 0.1, 0.1), Eigen::Quaterniond::Identity(), uA);
+    ps.addParticle(s.sphere, s.mat, Vector3d(0.1, 0.1, 0.1) + (2*R - delta)*dir,
+                   Eigen::Quaterniond::Identity(), uB);
+    s.dem.computeForces(1e-6);
+
+    const double Es = E/(2*(1 - nu*nu));
+    const double Rs = R/2, ms = 0.5*rho*4.0/3.0*M_PI*R*R*R;
+    const double beta = std::log(0.5)/std::sqrt(std::log(0.5)*std::log(0.5) + M_PI*M_PI);
+    const double Sn = 2*Es*std::sqrt(Rs*delta);
+    const double etaN = -2*std::sqrt(5.0/6.0)*beta*std::sqrt(Sn*ms);
+    const double un = (uB - uA).dot(dir);
+    const double Fn = 4.0/3.0*Es*std::sqrt(Rs)*std::pow(delta, 1.5) - etaN*un;
+    const Vector3d FB = ps.particles().force[1];
+    EXPECT_NEAR(FB.dot(dir)/Fn, 1.0, 1e-12);
+    EXPECT_NEAR((ps.particles().force[0] + FB).norm(), 0.0, 1e-12*Fn);
+    // Newton's third law for torques about the contact point: no net moment
+    const Vector3d c = Vector3d(0.1, 0.1, 0.1) + (R - 0.5*delta)*dir;
+    const Vector3d M = ps.particles().torque[0] + ps.particles().torque[1]
+        + (ps.particles().position[0] - c).cross(ps.particles().force[0])
+        + (ps.particles().position[1] - c).cross(FB);
+    EXPECT_NEAR(M.norm(), 0.0, 1e-12*Fn*R);
+    // pure elastic value with zero relative velocity
+    EXPECT_NEAR(HertzMindlin::hertzForce(Es, Rs, delta)/(4.0/3.0*Es*std::sqrt(Rs)*std::pow(delta, 1.5)), 1.0, 1e-14);
+}
+
+
+TEST(ContactLaw, SpherePlaneHertzForceExact)
+{
+    Bench s;
+    init(s, 0.5, 0.3);
+    ParticleSystem& ps = s.dem.system();
+    ps.addWall(PlaneWall(Vector3d(0, 0, 0), Vector3d(0, 0, 1), s.mat));
+    const double delta = 2e-5;
+    ps.addParticle(s.sphere, s.mat, Vector3d(0, 0, R - delta));
+    s.dem.computeForces(1e-6);
+    const double Es = E/(2*(1 - nu*nu));
+    const double F = 4.0/3.0*Es*std::sqrt(R)*std::pow(delta, 1.5);
+    EXPECT_NEAR(ps.particles().force[0].z()/F, 1.0, 1e-12);
+    EXPECT_NEAR(ps.particles().force[0].head<2>().norm(), 0.0, 1e-14*F);
+    EXPECT_NEAR(ps.particles().torque[0].norm(), 0.0, 1e-14*F*R);
+}
+
+
+TEST(ContactLaw, RestitutionHeadOnAndWall)
+{
+    for (double e : {0.5, 0.9})
+    {
+        double tc = 0.0;
+        const double ePair = measuredRestitutionPair(e, 0.5, &tc);
+        const double eWall = measuredRestitutionWall(e, 1.0);
+        std::printf("restitution input %.2f: pair %.5f (%.3f %%), wall %.5f (%.3f %%)\n",
+                    e, ePair, 100*(ePair/e - 1), eWall, 100*(eWall/e - 1));
+        EXPECT_NEAR(ePair/e, 1.0, 0.02);
+        EXPECT_NEAR(eWall/e, 1.0, 0.02);
+        if (e == 0.9)
+        {
+            // Hertz contact duration (undamped formula) within 5 %
+            const double m = rho*4.0/3.0*M_PI*R*R*R;
+            const double tH = hertzContactTime(0.5*m, 0.5*R, E/(2*(1 - nu*nu)), 1.0);
+            std::printf("contact time measured %.4e s, Hertz %.4e s\n", tc, tH);
+            EXPECT_NEAR(tc/tH, 1.0, 0.05);
+        }
+    }
+    // no-attraction clamp raises the effective restitution (documented)
+    const double eClamp = measuredRestitutionWall(0.5, 1.0, true);
+    EXPECT_GT(eClamp, 0.52);
+    EXPECT_LT(eClamp, 0.58);
+}
+
+
+TEST(ContactLaw, ObliqueImpactSlidingRegime)
+{
+    const double e = 0.5, mu = 0.3, vn = 1.0, vt = 5.0;
+    Bench s;
+    init(s, e, mu);
+    ParticleSystem& ps = s.dem.system();
+    ps.addWall(PlaneWall(Vector3d::Zero(), Vector3d::UnitZ(), s.mat));
+    ps.addParticle(s.sphere, s.mat, Vector3d(0, 0, R + 1e-7), Eigen::Quaterniond::Identity(),
+                   Vector3d(vt, 0, -vn));
+    const double dt = s.dem.recommendedTimeStep(vn);
+    bool touched = false;
+    for (int k = 0; k < 100000; ++k)
+    {
+        s.dem.advance(dt, 1);
+        const bool c = s.dem.statistics().wallContacts > 0;
+        touched = touched || c;
+        if (touched && !c) break;
+    }
+    const Vector3d v = ps.particles().velocity[0];
+    const double Jn = v.z() + vn;          // per unit mass
+    const double Jt = vt - v.x();
+    std::printf("sliding: Jt/(mu(1+e)vn) = %.5f, Jn/((1+e)vn) = %.5f\n", Jt/(mu*(1 + e)*vn), Jn/((1 + e)*vn));
+    EXPECT_NEAR(Jt/(mu*(1 + e)*vn), 1.0, 0.02);
+    EXPECT_NEAR(Jn/((1 + e)*vn), 1.0, 0.02);
+    // angular velocity from the frictional impulse about the centre: w = 5 Jt/(2R)
+    EXPECT_NEAR(ps.particles().omega[0].y()/(2.5*Jt/R), 1.0, 0.02);
+}
+
+
+TEST(ContactLaw, SlidingSphereRollsAtFiveSevenths)
+{
+    Bench s;
+    init(s, 0.5, 0.4);
+    ParticleSystem& ps = s.dem.system();
+    s.dem.setGravity(Vector3d(0, 0, -9.81));
+    ps.addWall(PlaneWall(Vector3d::Zero(), Vector3d::UnitZ(), s.mat));
+    const double m = rho*4.0/3.0*M_PI*R*R*R;
+    const double EsWall = 1.0/(2*(1 - nu*nu)/E);   // wall of the same material
+    const double dEq = std::pow(m*9.81/(4.0/3.0*EsWall*std::sqrt(R)), 2.0/3.0);
+    const double v0 = 0.1;
+    ps.addParticle(s.sphere, s.mat, Vector3d(0, 0, R - dEq), Eigen::Quaterniond::Identity(),
+                   Vector3d(v0, 0, 0));
+    const double dt = s.dem.recommendedTimeStep(0.1);
+    const double tSlip = 2*v0/(7*0.4*9.81);
+    const int n = static_cast<int>(3*tSlip/dt);
+    s.dem.advance(dt, n);
+    const ParticleState& p = ps.particles();
+    const double vFinal = p.velocity[0].x();
+    const Vector3d vContact = p.velocity[0] + p.omega[0].cross(Vector3d(0, 0, -R));
+    std::printf("rolling: v/v0 = %.5f (5/7 = %.5f), contact-point slip %.3e m/s, steps %d\n",
+                vFinal/v0, 5.0/7.0, vContact.norm(), n);
+    EXPECT_NEAR(vFinal/(5.0/7.0*v0), 1.0, 0.01);
+    EXPECT_LT(vContact.norm(), 1e-3*v0);
+    EXPECT_LT(std::abs(p.velocity[0].z()), 1e-3*v0);
+}
+
+
+TEST(ContactLaw, TimeStepReport)
+{
+    Bench s;
+    init(s, 0.5, 0.4);
+    s.dem.system().addParticle(s.sphere, s.mat, Vector3d::Zero());
+    s.dem.system().addWall(PlaneWall(Vector3d(0, 0, -1), Vector3d::UnitZ(), s.mat));
+    const TimeStepReport r = s.dem.timeStep(10.0);
+    const double G = E/(2*(1 + nu));
+    EXPECT_NEAR(r.rayleigh/(M_PI*R*std::sqrt(rho/G)/(0.1631*nu + 0.8766)), 1.0, 1e-12);
+    const double m = rho*4.0/3.0*M_PI*R*R*R;
+    const double Ew = E/(2*(1 - nu*nu));
+    const double tW = 2.87*std::pow(m*m/(R*Ew*Ew*10.0), 0.2);
+    const double tP = 2.87*std::pow(0.25*m*m/(0.5*R*Ew*Ew*10.0), 0.2);
+    EXPECT_NEAR(r.hertz/std::min(tW, tP), 1.0, 1e-12);
+    EXPECT_NEAR(r.recommended, std::min(0.2*r.rayleigh, r.hertz/50), 1e-18);
+    EXPECT_GT(r.relativeOverlap, 0.1);   // 10 m/s on E = 1e7 Pa is a deep impact
+    EXPECT_THROW(s.dem.timeStep(0.0), std::invalid_argument);
+}

@@ -1,0 +1,186 @@
+// Narrow phase: exact sphere cases, analytic ellipsoid overlaps, plane
+// contacts via the support function, warm start, and a brute-force check
+// of the penetration depth for general orientations.
+
+#include "superDEM/NarrowPhase.H"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <random>
+
+using namespace superDEM;
+using Eigen::Vector3d;
+using Eigen::Matrix3d;
+
+TEST(NarrowPhase, SphereSphereAndSpherePlaneExact)
+{
+    const Vector3d xA(0.1, -0.2, 0.3), dir = Vector3d(1, 2, -0.5).normalized();
+    const double rA = 0.004, rB = 0.0025, d = 0.006;
+    const Vector3d xB = xA + d*dir;
+    const ContactGeometry g = sphereSphere(xA, rA, xB, rB);
+    EXPECT_TRUE(g.touching);
+    EXPECT_NEAR(g.overlap/(rA + rB - d), 1.0, 1e-12);
+    EXPECT_NEAR((g.normal - dir).norm(), 0.0, 1e-14);
+    EXPECT_NEAR((g.point - (xA + (rA - 0.5*(rA + rB - d))*dir)).norm(), 0.0, 1e-15);
+    EXPECT_FALSE(sphereSphere(xA, rA, xA + 0.0066*dir, rB).touching);
+
+    // through the general entry point (sphere fast path) the same numbers
+    const Superquadric sA = Superquadric::sphere(rA), sB = Superquadric::sphere(rB);
+    const ContactGeometry h = bodyBody(BodyPose(sA, xA), BodyPose(sB, xB));
+    EXPECT_DOUBLE_EQ(h.overlap, g.overlap);
+
+    const PlaneWall w(Vector3d(0, 0, 0.1), Vector3d(0, 1, 1));
+    const Vector3d xs = Vector3d(0.3, 0, 0.1) + 0.003*w.normal;
+    const ContactGeometry p = spherePlane(xs, rA, w);
+    EXPECT_NEAR(p.overlap/0.001, 1.0, 1e-12);
+    EXPECT_NEAR((p.normal + w.normal).norm(), 0.0, 1e-14);
+    EXPECT_NEAR(w.signedDistance(p.point), -0.0005, 1e-15);
+    // general superquadric path reproduces it for a sphere-shaped superquadric
+    const Superquadric almost(rA, rA, rA, 1.0, 1.0 - 1e-15);
+    const ContactGeometry q = bodyPlane(BodyPose(almost, xs), w);
+    EXPECT_NEAR(q.overlap/0.001, 1.0, 1e-9);
+}
+
+
+TEST(NarrowPhase, AlignedEllipsoidsAnalyticOverlap)
+{
+    const Superquadric A(0.003, 0.002, 0.005, 1.0, 1.0);
+    const Superquadric B(0.001, 0.004, 0.0015, 1.0, 1.0);
+    const Matrix3d RA = Eigen::AngleAxisd(0.7, Vector3d(1, -1, 2).normalized()).toRotationMatrix();
+    const Matrix3d RB = Eigen::AngleAxisd(-1.2, Vector3d(0.3, 1, 0.1).normalized()).toRotationMatrix();
+    int tested = 0;
+    for (int ka = 0; ka < 3; ++ka)
+    {
+        for (int kb = 0; kb < 3; ++kb)
+        {
+            // Rotate B so that its axis kb is parallel to A's axis ka
+            const Vector3d axisW = RA.col(ka);
+            const Matrix3d align = Eigen::Quaterniond::FromTwoVectors(RB.col(kb), axisW).toRotationMatrix();
+            const Matrix3d RBa = align*RB;
+            const double hA = A.halfExtents()[ka], hB = B.halfExtents()[kb];
+            for (double frac : {0.999, 0.99, 0.9, 0.7})
+            {
+                const double dist = frac*(hA + hB);
+                const Vector3d xA(0.01, 0.02, -0.03);
+                const ContactGeometry g = bodyBody
+                (
+                    BodyPose(A, xA, RA), BodyPose(B, xA + dist*axisW, RBa)
+                );
+                ASSERT_TRUE(g.touching);
+                EXPECT_NEAR(g.overlap/(hA + hB - dist), 1.0, 1e-9) << ka << kb << frac;
+                EXPECT_NEAR((g.normal - axisW).norm(), 0.0, 1e-9);
+                ++tested;
+            }
+            const ContactGeometry s = bodyBody
+            (
+                BodyPose(A, Vector3d::Zero(), RA), BodyPose(B, 1.01*(hA + hB)*axisW, RBa)
+            );
+            EXPECT_FALSE(s.touching);
+        }
+    }
+    EXPECT_EQ(tested, 36);
+
+    // Blocky bodies face to face: same rule, superquadric support is exact
+    const Superquadric cyl(0.003, 0.003, 0.006, 1e-4, 1.0), cube(0.002, 0.002, 0.002, 0.1, 0.1);
+    const ContactGeometry c = bodyBody
+    (
+        BodyPose(cyl, Vector3d::Zero()), BodyPose(cube, Vector3d(0, 0, 0.0079))
+    );
+    EXPECT_TRUE(c.touching);
+    EXPECT_NEAR(c.overlap/0.0001, 1.0, 1e-6);
+}
+
+
+TEST(NarrowPhase, GeneralOrientationMatchesBruteForceDepth)
+{
+    std::mt19937 gen(21);
+    std::normal_distribution<double> nd;
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const Superquadric shapes[] =
+    {
+        Superquadric(0.003, 0.002, 0.005, 1.0, 1.0),
+        Superquadric(0.002, 0.002, 0.004, 0.5, 1.0),
+        Superquadric(0.003, 0.0025, 0.002, 1.5, 0.8),
+        Superquadric::sphere(0.0025),
+    };
+    int converged = 0, cases = 0;
+    for (int k = 0; k < 60; ++k)
+    {
+        const Superquadric& a = shapes[k % 4];
+        const Superquadric& b = shapes[(k/4) % 3];
+        const Matrix3d RA = Eigen::Quaterniond(nd(gen), nd(gen), nd(gen), nd(gen)).normalized().toRotationMatrix();
+        const Matrix3d RB = Eigen::Quaterniond(nd(gen), nd(gen), nd(gen), nd(gen)).normalized().toRotationMatrix();
+        const BodyPose A(a, Vector3d::Zero(), RA);
+        const Vector3d dir = Vector3d(nd(gen), nd(gen), nd(gen)).normalized();
+        // place B so that its support along -dir touches A's support + some overlap
+        const double gap = A.supportPoint(dir).dot(dir) + b.support(-(RB.transpose()*dir))
+                           - (0.2 + 0.3*u(gen))*0.002;
+        const BodyPose B(b, gap*dir, RB);
+        const ContactGeometry g = bodyBody(A, B);
+        // brute force: min over many directions of the projected overlap
+        double best = 1e300;
+        Vector3d bestN = dir;
+        for (int m = 0; m < 20000; ++m)
+        {
+            const Vector3d n = Vector3d(nd(gen), nd(gen), nd(gen)).normalized();
+            const double v = projectedOverlap(A, B, n);
+            if (v < best) { best = v; bestN = n; }
+        }
+        for (int m = 0; m < 20000; ++m)
+        {
+            const Vector3d n = (bestN + 0.02*(1.0 - m/20000.0)*Vector3d(nd(gen), nd(gen), nd(gen))).normalized();
+            const double v = projectedOverlap(A, B, n);
+            if (v < best) { best = v; bestN = n; }
+        }
+        if (best <= 0.0) { EXPECT_FALSE(g.touching && g.overlap > 1e-9); continue; }
+        ++cases;
+        ASSERT_TRUE(g.touching) << k;
+        if (g.converged) ++converged;
+        EXPECT_LE(g.overlap, best*(1.0 + 1e-9) + 1e-15) << k;   // it is a minimum...
+        EXPECT_GE(g.overlap, best - 1e-7*0.002) << k;           // ...and not worse than sampling
+        // common-normal condition: the deepest points lie on the normal line
+        const Vector3d G = A.supportPoint(g.normal) - B.supportPoint(-g.normal);
+        EXPECT_LT((G - G.dot(g.normal)*g.normal).norm(), 1e-5*0.002);
+
+        // warm start from the converged normal after a small move
+        const BodyPose B2(b, B.position + 1e-5*Vector3d(nd(gen), nd(gen), nd(gen)), RB);
+        const ContactGeometry cold = bodyBody(A, B2);
+        const ContactGeometry warm = bodyBody(A, B2, &g.normal);
+        EXPECT_NEAR(warm.overlap, cold.overlap, 1e-12);
+        EXPECT_LE(warm.iterations, 8);
+        EXPECT_TRUE(warm.converged);
+    }
+    EXPECT_GT(cases, 30);
+    EXPECT_EQ(converged, cases);
+}
+
+
+TEST(NarrowPhase, SuperquadricPlaneDepthAndFlatContactPoint)
+{
+    // rotated ellipsoid: support h(n) = sqrt(n^T R diag(a^2,b^2,c^2) R^T n)
+    const Superquadric e(0.003, 0.002, 0.005, 1.0, 1.0);
+    const Matrix3d R = Eigen::AngleAxisd(0.9, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    const PlaneWall w(Vector3d(0, 0, 0), Vector3d(0, 0, 1));
+    const Vector3d d = R.transpose()*Vector3d(0, 0, -1);
+    const double h = std::sqrt(d.cwiseProduct(d).dot(Vector3d(9e-6, 4e-6, 25e-6)));
+    const Vector3d x(0.1, 0.2, h - 1e-4);
+    const ContactGeometry g = bodyPlane(BodyPose(e, x, R), w);
+    EXPECT_TRUE(g.touching);
+    EXPECT_NEAR(g.overlap/1e-4, 1.0, 1e-9);
+    EXPECT_NEAR(g.point.z(), -0.5e-4, 1e-15);
+
+    // flat disc (eps1 = 0.01) lying on its face: contact point at the face centre
+    const Superquadric disc(0.003, 0.003, 0.001, 0.01, 1.0);
+    const ContactGeometry f = bodyPlane(BodyPose(disc, Vector3d(0.05, 0.0, 0.001 - 2e-5)), w);
+    EXPECT_TRUE(f.touching);
+    EXPECT_NEAR(f.overlap/2e-5, 1.0, 1e-9);
+    EXPECT_NEAR(f.point.x(), 0.05, 1e-7);
+    EXPECT_NEAR(f.point.y(), 0.0, 1e-7);
+    // slightly tilted: the point moves to the low side, continuously
+    const Matrix3d tilt = Eigen::AngleAxisd(1e-3, Vector3d::UnitY()).toRotationMatrix();
+    const ContactGeometry t = bodyPlane(BodyPose(disc, Vector3d(0.05, 0.0, 0.001), tilt), w);
+    EXPECT_TRUE(t.touching);
+    EXPECT_GT(t.point.x(), 0.05);
+    EXPECT_LT(t.point.x(), 0.05 + 0.003);
+}
