@@ -60,13 +60,13 @@ inline double linearTetNegativeFraction(const double phi[4])
     {
         // The lone vertex on its side and its distance to the plane
         const bool loneInside = (nNeg == 1);
-        double a = 0, denom = 1;
+        double denom = 1;
         int lone = 0;
         for (int i = 0; i < 4; ++i)
         {
             if ((phi[i] < 0) == loneInside) lone = i;
         }
-        a = std::abs(phi[lone]);
+        const double a = std::abs(phi[lone]);
         for (int j = 0; j < 4; ++j)
         {
             if (j != lone) denom *= a + std::abs(phi[j]);
@@ -75,7 +75,7 @@ inline double linearTetNegativeFraction(const double phi[4])
         return loneInside ? corner : 1.0 - corner;
     }
 
-    double in[2], out[2];
+    double in[2] = {0, 0}, out[2] = {0, 0};
     int ni = 0, no = 0;
     for (int i = 0; i < 4; ++i)
     {
