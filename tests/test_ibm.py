@@ -159,3 +159,43 @@ def test_restart_continues_exactly(tmp_path):
     ua = read_internal_field(runs["continuous"] / "0.5" / "U")
     ub = read_internal_field(runs["restarted"] / "0.5" / "U")
     assert np.abs(ua - ub).max() <= 1e-8 * np.abs(ua).max()
+
+
+def test_momentum_balance_from_written_fields(tmp_path):
+    """The force the fluid receives (sum of rho f V over the written ibmForce
+    field) is minus the force reported on the particle."""
+    case = stokes_case(tmp_path, 16, end_time=0.5)
+    cases.set_entry(case / "system/controlDict", "writeInterval", 0.05)
+    cases.run(case, "superIbmFoam")
+    series = particle_series(case, "sphere")
+    cases.run(case, "postProcess", "-func", "writeCellVolumes", "-time", "0.1:0.5")
+    for time in ("0.1", "0.25", "0.5"):
+        f = read_internal_field(case / time / "ibmForce")
+        vol = read_internal_field(case / time / "V")
+        fluid = (f * vol[:, None]).sum(axis=0)  # rhoFluid = 1
+        k = int(np.argmin(abs(series["Time"] - float(time))))
+        particle = np.array([series["Fx"][k], series["Fy"][k], series["Fz"][k]])
+        assert np.abs(fluid + particle).max() <= 1e-8 * np.abs(particle).max()
+
+
+@pytest.mark.parametrize("bad, message", [
+    ("motion flying;", "motion 'flying'"),
+    ("shape superquadric; halfLengths (0.5 0.5 0.5); epsilon1 0; epsilon2 1;",
+     "epsilon1"),
+    ("diameter -1;", "diameter -1"),
+    ("colour red;", "Unknown entry 'colour'"),
+    ("material steel;", "material 'steel'"),
+])
+def test_bad_particle_entries_stop_with_clear_errors(tmp_path, bad, message):
+    case = stokes_case(tmp_path, 8, end_time=0.05)
+    entries = {"shape": "shape sphere;", "diameter": "diameter 1;",
+               "material": "material solid;", "motion": "motion fixed;"}
+    key = bad.split()[0]
+    entries[key] = bad
+    text = " ".join(entries.values())
+    (case / "constant/particleProperties").write_text(particles_dict(
+        [f"p {{ {text} position (1 1 1); }}"]))
+    with pytest.raises(RuntimeError) as err:
+        cases.run(case, "superIbmFoam")
+    assert "FOAM FATAL IO ERROR" in str(err.value)
+    assert message in str(err.value)

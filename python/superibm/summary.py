@@ -19,7 +19,7 @@ def entry(path, key):
 
 
 def sphere_summary(case, particle="sphere"):
-    case = Path(case)
+    case = Path(case).resolve()
     nu = entry(case / "constant/transportProperties", "nu")
     props = case / "constant/particleProperties"
     u_ref = entry(props, "Uref")

@@ -15,7 +15,7 @@ fvVectorMatrix& UEqn = tUEqn.ref();
 UEqn.relax();
 
 // superIbmFoam: direct forcing towards U_p* = eps U_p + (1 - eps) U (eq. 2.4)
-ibm.addForcing(UEqn, U);
+ibm.addForcing(UEqn);
 
 fvOptions.constrain(UEqn);
 

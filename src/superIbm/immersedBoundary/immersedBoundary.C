@@ -545,6 +545,38 @@ Foam::scalar Foam::immersedBoundary::equivalentDiameter(const label i) const
 }
 
 
+Foam::vector Foam::immersedBoundary::particleVelocity
+(
+    const label i,
+    const label c
+) const
+{
+    const superDEM::ParticleState& ps = dem_.system().particles();
+    const point& x = mesh_.C()[c];
+    return toFoam
+    (
+        superDEM::rigidBodyVelocity
+        (
+            ps.velocity[i], ps.omega[i], ps.position[i],
+            Eigen::Vector3d(x.x(), x.y(), x.z())
+        )
+    );
+}
+
+
+Foam::scalar Foam::immersedBoundary::forcingCoefficient
+(
+    const label i,
+    const label k
+) const
+{
+    const label c = cells_[i][k];
+    const scalar gap =
+        max(1 - volumeFraction_->primitiveField()[c], maxFractionGap_);
+    return diagA_[c]*fractions_[i][k]/gap;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
@@ -672,43 +704,28 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::immersedBoundary::addForcing
-(
-    fvVectorMatrix& UEqn,
-    const volVectorField& U
-)
+void Foam::immersedBoundary::addForcing(fvVectorMatrix& UEqn)
 {
     if (!active())
     {
         return;
     }
 
-    const superDEM::ParticleState& ps = dem_.system().particles();
-    const vectorField& C = mesh_.C();
     const scalarField& V = mesh_.V();
-    const scalarField& eps = volumeFraction_->primitiveField();
 
     diagA_ = UEqn.A()().primitiveField();
 
+    // fvMatrix diagonal and source are per volume times V
     scalarField& diag = UEqn.diag();
     vectorField& source = UEqn.source();
-
     forAll(names_, i)
     {
-        const Eigen::Vector3d& X = ps.position[i];
-        const Eigen::Vector3d& v = ps.velocity[i];
-        const Eigen::Vector3d& w = ps.omega[i];
         forAll(cells_[i], k)
         {
             const label c = cells_[i][k];
-            const Eigen::Vector3d x(C[c].x(), C[c].y(), C[c].z());
-            const vector Up(toFoam(superDEM::rigidBodyVelocity(v, w, X, x)));
-            const scalar gap = max(1 - eps[c], maxFractionGap_);
-            const scalar kappa = diagA_[c]*fractions_[i][k]/gap;
-
-            // fvMatrix: diag and source are per volume times V
-            diag[c] += kappa*V[c];
-            source[c] += kappa*V[c]*Up;
+            const scalar kappaV = forcingCoefficient(i, k)*V[c];
+            diag[c] += kappaV;
+            source[c] += kappaV*particleVelocity(i, c);
         }
     }
 }
@@ -728,7 +745,6 @@ void Foam::immersedBoundary::update(const volVectorField& U)
 
     // Loads from the forcing with the final velocity (eq. 2.1, 2.6): the
     // fluid received f = kappa (U_p - U), the particle receives -f
-    const scalarField& eps = volumeFraction_->primitiveField();
     vectorField& fTotal = force_->primitiveFieldRef();
     forAll(names_, i)
     {
@@ -744,19 +760,8 @@ void Foam::immersedBoundary::update(const volVectorField& U)
         forAll(cells_[i], k)
         {
             const label c = cells_[i][k];
-            const Eigen::Vector3d x(C[c].x(), C[c].y(), C[c].z());
-            const vector Up
-            (
-                toFoam
-                (
-                    superDEM::rigidBodyVelocity
-                    (
-                        ps.velocity[i], ps.omega[i], ps.position[i], x
-                    )
-                )
-            );
-            const scalar gap = max(1 - eps[c], maxFractionGap_);
-            forcing_[i][k] = diagA_[c]*fractions_[i][k]/gap*(Up - U[c]);
+            forcing_[i][k] =
+                forcingCoefficient(i, k)*(particleVelocity(i, c) - U[c]);
             fTotal[c] += forcing_[i][k];
 
             const vector Fc(-rhoFluid_*V[c]*forcing_[i][k]);

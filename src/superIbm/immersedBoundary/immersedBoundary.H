@@ -214,6 +214,12 @@ class immersedBoundary
         //- Volume-equivalent diameter of particle i
         scalar equivalentDiameter(const label i) const;
 
+        //- Rigid-body velocity of particle i at the centre of cell c
+        vector particleVelocity(const label i, const label c) const;
+
+        //- Forcing coefficient kappa of particle i in its k-th cell [1/s]
+        scalar forcingCoefficient(const label i, const label k) const;
+
         //- Disallow copies
         immersedBoundary(const immersedBoundary&) = delete;
         void operator=(const immersedBoundary&) = delete;
@@ -237,7 +243,7 @@ public:
         }
 
         //- Add the forcing to the momentum equation (after relax())
-        void addForcing(fvVectorMatrix& UEqn, const volVectorField& U);
+        void addForcing(fvVectorMatrix& UEqn);
 
         //- End of a fluid step: loads on the particles, particle motion,
         //  re-mapping, output
