@@ -510,6 +510,13 @@ void Foam::immersedBoundary::openOutputs()
 
 void Foam::immersedBoundary::writeOutputs() const
 {
+    // Progress in the log: the first few particles' drag coefficient
+    for (label i = 0; i < min(names_.size(), label(3)); ++i)
+    {
+        Info<< "immersedBoundary: " << names_[i] << " F = " << hydroForce_[i]
+            << " Cd = " << (hydroForce_[i] & dragDir_)/forceScale(i) << endl;
+    }
+
     if (!Pstream::master())
     {
         return;
@@ -518,18 +525,17 @@ void Foam::immersedBoundary::writeOutputs() const
     const vector torqueAxis(dragDir_ ^ liftDir_);
     forAll(names_, i)
     {
+        const scalar qA = forceScale(i);
         const scalar d = equivalentDiameter(i);
-        const scalar q = 0.5*rhoFluid_*sqr(Uref_);
-        const scalar A = constant::mathematical::pi*sqr(d)/4;
         const vector& F = hydroForce_[i];
         const vector& T = hydroTorque_[i];
         OFstream& os = const_cast<OFstream&>(outputs_[i]);
         os  << mesh_.time().timeName()
             << ' ' << F.x() << ' ' << F.y() << ' ' << F.z()
             << ' ' << T.x() << ' ' << T.y() << ' ' << T.z()
-            << ' ' << (F & dragDir_)/(q*A)
-            << ' ' << (F & liftDir_)/(q*A)
-            << ' ' << (T & torqueAxis)/(q*A*d/2);
+            << ' ' << (F & dragDir_)/qA
+            << ' ' << (F & liftDir_)/qA
+            << ' ' << (T & torqueAxis)/(qA*d/2);
         for (const Eigen::Vector3d* v : {&ps.position[i], &ps.velocity[i], &ps.omega[i]})
         {
             os << ' ' << (*v)(0) << ' ' << (*v)(1) << ' ' << (*v)(2);
@@ -542,6 +548,13 @@ void Foam::immersedBoundary::writeOutputs() const
 Foam::scalar Foam::immersedBoundary::equivalentDiameter(const label i) const
 {
     return dem_.system().particleShape(i).volumeEquivalentDiameter();
+}
+
+
+Foam::scalar Foam::immersedBoundary::forceScale(const label i) const
+{
+    const scalar d = equivalentDiameter(i);
+    return 0.5*rhoFluid_*sqr(Uref_)*constant::mathematical::pi*sqr(d)/4;
 }
 
 

@@ -214,6 +214,10 @@ class immersedBoundary
         //- Volume-equivalent diameter of particle i
         scalar equivalentDiameter(const label i) const;
 
+        //- rho_f Uref^2/2 times the projected area pi d^2/4 of particle i:
+        //  the force that makes a coefficient (eq. 2.18-2.20)
+        scalar forceScale(const label i) const;
+
         //- Rigid-body velocity of particle i at the centre of cell c
         vector particleVelocity(const label i, const label c) const;
 
