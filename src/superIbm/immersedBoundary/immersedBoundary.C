@@ -6,6 +6,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "immersedBoundary.H"
+#include "eigenConversion.H"
 #include "fvc.H"
 #include "unitConversion.H"
 #include "Time.H"
@@ -17,16 +18,6 @@ namespace Foam
 {
 namespace
 {
-
-inline Eigen::Vector3d toEigen(const vector& v)
-{
-    return Eigen::Vector3d(v.x(), v.y(), v.z());
-}
-
-inline vector toFoam(const Eigen::Vector3d& v)
-{
-    return vector(v(0), v(1), v(2));
-}
 
 //- Fail on keywords a dictionary does not know (catches typos)
 void checkKeywords(const Foam::dictionary& dict, const Foam::wordList& allowed)
@@ -565,13 +556,11 @@ Foam::vector Foam::immersedBoundary::particleVelocity
 ) const
 {
     const superDEM::ParticleState& ps = dem_.system().particles();
-    const point& x = mesh_.C()[c];
     return toFoam
     (
         superDEM::rigidBodyVelocity
         (
-            ps.velocity[i], ps.omega[i], ps.position[i],
-            Eigen::Vector3d(x.x(), x.y(), x.z())
+            ps.velocity[i], ps.omega[i], ps.position[i], toEigen(mesh_.C()[c])
         )
     );
 }

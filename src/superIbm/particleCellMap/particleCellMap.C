@@ -9,16 +9,12 @@ License
 #include "treeBoundBox.H"
 #include "indexedOctree.H"
 #include "treeDataCell.H"
+#include "eigenConversion.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace
 {
-
-inline Eigen::Vector3d toEigen(const Foam::point& p)
-{
-    return Eigen::Vector3d(p.x(), p.y(), p.z());
-}
 
 //- Level set of a placed shape: world point -> body frame radial distance
 struct placedLevelSet
