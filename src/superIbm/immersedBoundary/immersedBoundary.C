@@ -138,7 +138,8 @@ void Foam::immersedBoundary::readParticles()
     (
         dict,
         {"FoamFile", "rhoFluid", "gravity", "coefficients", "volumeFraction",
-         "maxFractionGap", "materials", "particles"}
+         "maxFractionGap", "materials", "particles", "steadyState",
+         "forcing"}
     );
 
     rhoFluid_ = dict.get<scalar>("rhoFluid");
@@ -471,6 +472,151 @@ void Foam::immersedBoundary::moveParticles(const scalar deltaT)
 }
 
 
+void Foam::immersedBoundary::readForcing()
+{
+    const dictionary fd(dict_().subOrEmptyDict("forcing"));
+    checkKeywords(fd, {"scale", "penaltyNumber"});
+    const word scale(fd.getOrDefault<word>("scale", "viscous"));
+    if (scale == "viscous")
+    {
+        viscousForcing_ = true;
+    }
+    else if (scale == "matrix")
+    {
+        viscousForcing_ = false;
+    }
+    else
+    {
+        FatalIOErrorInFunction(fd)
+            << "forcing: scale '" << scale << "': expected viscous or matrix"
+            << exit(FatalIOError);
+    }
+    penaltyNumber_ = fd.getOrDefault<scalar>("penaltyNumber", penaltyNumber_);
+    if (!(penaltyNumber_ > 0))
+    {
+        FatalIOErrorInFunction(fd)
+            << "forcing: penaltyNumber " << penaltyNumber_
+            << " must be positive" << exit(FatalIOError);
+    }
+    if (!viscousForcing_)
+    {
+        diagA_.setSize(mesh_.nCells(), Zero);
+        return;
+    }
+
+    const IOdictionary& transport =
+        mesh_.lookupObject<IOdictionary>("transportProperties");
+    const dimensionedScalar nu("nu", dimViscosity, transport);
+    viscousRate_ = penaltyNumber_*nu.value()/pow(mesh_.V().field(), 2.0/3.0);
+    Info<< "immersedBoundary: forcing rate " << penaltyNumber_
+        << " nu/h^2 (nu = " << nu.value() << " m2/s)" << nl;
+}
+
+
+void Foam::immersedBoundary::readSteadyState()
+{
+    const dictionary& dict = dict_();
+    if (!dict.found("steadyState"))
+    {
+        return;
+    }
+    const dictionary& sd = dict.subDict("steadyState");
+    checkKeywords(sd, {"tolerance", "window"});
+    steadyTolerance_ = sd.get<scalar>("tolerance");
+    steadyWindow_ = sd.get<scalar>("window");
+    if (!(steadyTolerance_ > 0 && steadyTolerance_ < 1))
+    {
+        FatalIOErrorInFunction(sd)
+            << "steadyState: tolerance " << steadyTolerance_
+            << " outside (0, 1)" << exit(FatalIOError);
+    }
+    if (!(steadyWindow_ > 0))
+    {
+        FatalIOErrorInFunction(sd)
+            << "steadyState: window " << steadyWindow_
+            << " must be positive (convective times d/Uref)"
+            << exit(FatalIOError);
+    }
+    if (anyFree_)
+    {
+        FatalIOErrorInFunction(sd)
+            << "steadyState is for fixed or prescribed particles only"
+            << exit(FatalIOError);
+    }
+    historyCd_.setSize(names_.size());
+    Info<< "immersedBoundary: stop once every C_D varies by less than "
+        << steadyTolerance_ << " (relative) over " << steadyWindow_
+        << " convective times" << nl;
+}
+
+
+bool Foam::immersedBoundary::steady()
+{
+    if (!(steadyTolerance_ > 0))
+    {
+        return false;
+    }
+
+    scalar dMax = 0;
+    forAll(names_, i)
+    {
+        dMax = max(dMax, equivalentDiameter(i));
+    }
+    const scalar window = steadyWindow_*dMax/Uref_;
+    const scalar t = mesh_.time().value();
+
+    historyTime_.append(t);
+    forAll(names_, i)
+    {
+        historyCd_[i].append((hydroForce_[i] & dragDir_)/forceScale(i));
+    }
+
+    // Keep one sample at or before the start of the window
+    label drop = 0;
+    while (drop + 1 < historyTime_.size() && historyTime_[drop + 1] <= t - window)
+    {
+        ++drop;
+    }
+    if (drop > 0)
+    {
+        const label n = historyTime_.size() - drop;
+        for (label k = 0; k < n; ++k)
+        {
+            historyTime_[k] = historyTime_[k + drop];
+            forAll(names_, i)
+            {
+                historyCd_[i][k] = historyCd_[i][k + drop];
+            }
+        }
+        historyTime_.setSize(n);
+        forAll(names_, i)
+        {
+            historyCd_[i].setSize(n);
+        }
+    }
+    if (historyTime_.first() > t - window)
+    {
+        return false;
+    }
+
+    scalar worst = 0;
+    forAll(names_, i)
+    {
+        const scalarList& cd = historyCd_[i];
+        const scalar range = max(cd) - min(cd);
+        const scalar mean = average(cd);
+        worst = max(worst, range/max(mag(mean), VSMALL));
+    }
+    if (worst < steadyTolerance_)
+    {
+        Info<< "immersedBoundary: steady at t = " << t << ": C_D varied by "
+            << worst << " (relative) over the last " << window << " s" << endl;
+        return true;
+    }
+    return false;
+}
+
+
 void Foam::immersedBoundary::openOutputs()
 {
     if (!Pstream::master())
@@ -575,7 +721,8 @@ Foam::scalar Foam::immersedBoundary::forcingCoefficient
     const label c = cells_[i][k];
     const scalar gap =
         max(1 - volumeFraction_->primitiveField()[c], maxFractionGap_);
-    return diagA_[c]*fractions_[i][k]/gap;
+    const scalar rate = viscousForcing_ ? viscousRate_[c] : diagA_[c];
+    return rate*fractions_[i][k]/gap;
 }
 
 
@@ -593,11 +740,16 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     names_(),
     dem_(),
     cellMap_(),
-    diagA_(mesh_.nCells(), Zero),
+    diagA_(),
+    viscousForcing_(true),
+    penaltyNumber_(28),
+    viscousRate_(),
     maxFractionGap_(1e-6),
     innerMomentumValid_(false),
     anyMoving_(false),
-    anyFree_(false)
+    anyFree_(false),
+    steadyTolerance_(0),
+    steadyWindow_(0)
 {
     IOobject io
     (
@@ -627,6 +779,8 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     innerAngularMomentum_.setSize(n, Zero);
 
     readState();
+    readForcing();
+    readSteadyState();
 
     volumeFraction_.reset
     (
@@ -715,7 +869,10 @@ void Foam::immersedBoundary::addForcing(fvVectorMatrix& UEqn)
 
     const scalarField& V = mesh_.V();
 
-    diagA_ = UEqn.A()().primitiveField();
+    if (!viscousForcing_)
+    {
+        diagA_ = UEqn.A()().primitiveField();
+    }
 
     // fvMatrix diagonal and source are per volume times V
     scalarField& diag = UEqn.diag();
@@ -805,6 +962,11 @@ void Foam::immersedBoundary::update(const volVectorField& U)
 
     // Loads of the step and the particle state at its end
     writeOutputs();
+
+    if (steady())
+    {
+        const_cast<Time&>(mesh_.time()).writeAndEnd();
+    }
 
     if (mesh_.time().writeTime())
     {

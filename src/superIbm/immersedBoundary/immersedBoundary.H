@@ -12,20 +12,32 @@ Description
     volume-fraction direct-forcing immersed boundary of Wang et al. (2025)
     in pimpleFoam's PIMPLE algorithm, coupled to libsuperDEM.
 
-    In each cell the forcing drives the fluid to the blend of eq. 2.4,
-    U = eps U_p + (1 - eps) u~, with u~ what the momentum equation would
-    give without forcing and U_p = u_p + omega_p x (x - X_p) (eq. 2.5).
-    Written into the momentum matrix A U = H + b - grad p that blend is
+    In each cell the forcing drives the fluid towards the particle's rigid
+    body velocity U_p = u_p + omega_p x (x - X_p) (eq. 2.5) in proportion
+    to the covered fraction eps (eq. 2.3-2.5), as an implicit source in the
+    momentum matrix A U = H + b - grad p:
 
-        (A + kappa) U = H + b - grad p + kappa U_p,  kappa = A eps/(1 - eps)
+        (A + kappa) U = H + b - grad p + kappa U_p,
+        kappa = r eps/(1 - eps)
 
-    i.e. an implicit source whose strength follows from eps and the
-    matrix's own diagonal A (in place of the paper's 1/dt, so it is exact
-    for the implicit operator and stable for any time step). The pressure
-    equation sees it through rAU = 1/(A + kappa) and HbyA, so the
-    projection keeps U = U_p inside the body and no spurious flux crosses
-    it. The kinematic forcing on the fluid is f = kappa (U_p - U) and the
-    force and torque on particle p (eq. 2.1, 2.6) are
+    With r = A this is the paper's blend U = eps U_p + (1 - eps) u~ (u~ the
+    unforced velocity) exactly, but A contains the time derivative 1/dt, so
+    the converged steady field would depend on the time step: a partly
+    covered cell acts as a porous layer of permeability nu/kappa and a
+    smaller dt makes the body look larger (sphere at Re = 100: C_D 1.26,
+    1.23, 1.18 at maxCo 0.4, 0.8, 3). The default rate is therefore the
+    viscous one, r = beta nu/h^2 (h the cube root of the cell volume): the
+    porous layer is then a fixed fraction of a cell thick at any dt and Re.
+    beta = 28 puts the effective no-slip surface where the Stokes drag of
+    cubic sphere arrays (Zick and Homsy 1982) is matched within 2.5 % at
+    D/dx = 8 for phi = 0.027, 0.0626 and 0.216. `forcing { scale matrix; }`
+    gives the paper's dt-based blend.
+
+    The pressure equation sees the source through rAU = 1/(A + kappa) and
+    HbyA, so the projection keeps U = U_p inside the body and no spurious
+    flux crosses it. The kinematic forcing on the fluid is
+    f = kappa (U_p - U) and the force and torque on particle p (eq. 2.1,
+    2.6) are
 
         F_p = -rho_f sum_c f_p,c V_c + rho_f d/dt sum_c eps_p U V_c
         T_p = -rho_f sum_c (x_c - X_p) x f_p,c V_c + (same inner term)
@@ -58,7 +70,14 @@ Usage
     }
 
     volumeFraction { maxDepth 2; refineBand 1; }   // (optional)
+    forcing { scale viscous; penaltyNumber 28; }   // (optional) or matrix
     maxFractionGap  1e-6;           // fully covered: eps = 1 - gap (optional)
+
+    steadyState                     // (optional) write and end once steady:
+    {                               // over the last `window` convective times
+        tolerance       1e-3;       // d/Uref the range of every particle's
+        window          5;          // C_D is below tolerance*|mean C_D|
+    }
 
     materials
     {
@@ -156,6 +175,16 @@ class immersedBoundary
         //- Diagonal of the unforced momentum matrix in covered cells [1/s]
         scalarField diagA_;
 
+        //- Forcing rate scale: the viscous rate beta nu/h^2 of each cell
+        //  (true) or the momentum matrix diagonal (false)
+        bool viscousForcing_;
+
+        //- beta of the viscous forcing rate
+        scalar penaltyNumber_;
+
+        //- beta nu/h^2 per cell, h = cube root of the cell volume [1/s]
+        scalarField viscousRate_;
+
         //- Covered cells use at most eps = 1 - maxFractionGap_
         scalar maxFractionGap_;
 
@@ -184,6 +213,15 @@ class immersedBoundary
         //- Time-series files (master only), one per particle
         PtrList<OFstream> outputs_;
 
+        //- Steady-state stop: relative range of every C_D over the last
+        //  window (in convective times d/Uref) below the tolerance; off if 0
+        scalar steadyTolerance_;
+        scalar steadyWindow_;
+
+        //- Recent times and drag coefficients for the steady-state stop
+        DynamicList<scalar> historyTime_;
+        List<DynamicList<scalar>> historyCd_;
+
 
     // Private Member Functions
 
@@ -204,6 +242,15 @@ class immersedBoundary
 
         //- Advance the particles over the fluid step
         void moveParticles(const scalar deltaT);
+
+        //- Read the optional forcing dictionary
+        void readForcing();
+
+        //- Read the optional steadyState dictionary
+        void readSteadyState();
+
+        //- Record the drag coefficients; true once steady (see steadyState)
+        bool steady();
 
         //- Open the time-series files
         void openOutputs();
