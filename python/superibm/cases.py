@@ -27,11 +27,25 @@ def copy_case(name, dest):
     """Copy tutorials/<name> (without outputs) to dest and return its path."""
     src = TUTORIALS / name
     dest = Path(dest)
-    shutil.copytree(
-        src, dest,
-        ignore=shutil.ignore_patterns("processor*", "log.*", "postProcessing"),
-    )
+    skip = shutil.ignore_patterns("processor*", "log.*", "postProcessing")
+
+    def ignore(folder, names):
+        out = set(skip(folder, names))
+        if Path(folder) == src:
+            # results of a run in the tutorial itself: time directories
+            out |= {n for n in names if n != "0" and _is_number(n)}
+        return out
+
+    shutil.copytree(src, dest, ignore=ignore)
     return dest
+
+
+def _is_number(name):
+    try:
+        float(name)
+        return True
+    except ValueError:
+        return False
 
 
 def run(case, *cmd, log=None, parallel=0):

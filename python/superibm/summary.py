@@ -1,6 +1,8 @@
-"""One-line summary of a single-sphere run: steady C_D next to the
-Clift-Grace-Weber value.  Usage: python -m superibm.summary CASE [PARTICLE]"""
+"""One-line summaries of single-sphere runs.
+Usage: python -m superibm.summary CASE [PARTICLE]   steady C_D vs Clift-Grace-Weber
+       python -m superibm.summary --spin CASE        spin torque vs 8 pi mu a^3 omega"""
 
+import math
 import re
 import sys
 from pathlib import Path
@@ -34,5 +36,46 @@ def sphere_summary(case, particle="sphere"):
             f"Clift-Grace-Weber {ref:.4f}, error {err:+.2f} %")
 
 
+def vector_entry(path, key):
+    text = re.sub(r"//[^\n]*", "", Path(path).read_text())
+    m = re.search(rf"\b{key}\s+\(([^)]*)\)\s*;", text)
+    if m is None:
+        raise KeyError(f"{path}: no entry {key}")
+    return [float(v) for v in m.group(1).split()]
+
+
+def spin_torque(case, particle="sphere"):
+    """(measured, reference) torque about z of a sphere spinning about z in a
+    closed box: Stokes -8 pi mu a^3 omega, confined by the nearest wall at R
+    as for concentric spheres, / (1 - (a/R)^3)."""
+    case = Path(case).resolve()
+    nu = entry(case / "constant/transportProperties", "nu")
+    props = case / "constant/particleProperties"
+    rho = entry(props, "rhoFluid")
+    a = entry(props, "diameter") / 2
+    omega = vector_entry(props, "angularVelocity")[2]
+    points = blockmesh_box(case / "system/blockMeshDict")
+    r_wall = min(min(abs(lo), abs(hi)) for lo, hi in points)
+    ref = -8 * math.pi * rho * nu * a**3 * omega / (1 - (a / r_wall) ** 3)
+    return particle_series(case, particle)["Tz"][-1], ref
+
+
+def blockmesh_box(path):
+    """(min, max) per axis of a one-block blockMeshDict's vertices."""
+    text = Path(path).read_text()
+    body = text[text.index("vertices"):text.index("blocks")]
+    pts = [[float(v) for v in m.split()] for m in re.findall(r"\(([-0-9.eE+ ]+)\)", body)]
+    return [(min(p[k] for p in pts), max(p[k] for p in pts)) for k in range(3)]
+
+
+def spin_summary(case, particle="sphere"):
+    torque, ref = spin_torque(case, particle)
+    return (f"{Path(case).resolve().name}: torque {torque:.5g} N m, Stokes "
+            f"(confined) {ref:.5g} N m, error {100 * (torque / ref - 1):+.2f} %")
+
+
 if __name__ == "__main__":
-    print(sphere_summary(*sys.argv[1:]))
+    if sys.argv[1] == "--spin":
+        print(spin_summary(*sys.argv[2:]))
+    else:
+        print(sphere_summary(*sys.argv[1:]))
