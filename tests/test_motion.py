@@ -3,13 +3,17 @@ free particles at several density ratios, a particle crossing a processor
 boundary."""
 
 import math
+import re
 
 import numpy as np
 import pytest
 
 from superibm import cases
+from superibm.blockmesh import periodic_cube
 from superibm.particles import particle_series
 from superibm.summary import spin_torque
+
+CUBE = 2.03  # periodic cube side for a d = 1 sphere: phi = 0.0626
 
 
 def test_spinning_sphere_torque_matches_stokes(tmp_path):
@@ -23,3 +27,77 @@ def test_spinning_sphere_torque_matches_stokes(tmp_path):
     assert abs(tz[-1] / tz[-51] - 1) < 2e-3
     # measured -0.5 %; the target of the drag at D/dx = 8 is 2 %
     assert torque == pytest.approx(ref, rel=0.02)
+
+
+# --- free particles in a periodic box of still fluid ------------------------
+
+def periodic_box_case(tmp_path, name, particle, n=16, dt=0.05, end=2.0):
+    """The Stokes cube without the driving force, fluid at rest, one sphere
+    described by `particle` (entries inside its dictionary)."""
+    case = cases.copy_case("periodicSphereStokes", tmp_path / name)
+    (case / "constant/fvOptions").unlink()
+    (case / "system/blockMeshDict").write_text(periodic_cube(CUBE, n))
+    u = (case / "0/U").read_text()
+    (case / "0/U").write_text(re.sub(r"internalField[^;]*;",
+                                     "internalField uniform (0 0 0);", u))
+    props = case / "constant/particleProperties"
+    props.write_text(props.read_text().replace("motion          fixed;", particle))
+    for key, value in (("deltaT", dt), ("endTime", end), ("writeInterval", end)):
+        cases.set_entry(case / "system/controlDict", key, value)
+    cases.run(case, "blockMesh")
+    return case
+
+
+@pytest.mark.parametrize("ratio", [1.1, 2, 10, 1000])
+def test_free_sphere_shares_its_momentum_with_the_fluid(tmp_path, ratio):
+    """A free sphere launched at u0 through still fluid in a periodic box (no
+    gravity): the particle and the fluid end at the common velocity
+    m_p u0/(m_p + m_f) -- momentum conservation of the two-way coupling with
+    the inner-fluid term -- and the velocity never exceeds u0 (no
+    instability) at any density ratio."""
+    u0 = 1e-3
+    case = periodic_box_case(tmp_path, f"free{ratio}",
+                             f"motion free; density {ratio}; velocity ({u0} 0 0);")
+    cases.run(case, "superIbmFoam")
+    s = particle_series(case, "sphere")
+    assert np.all(np.isfinite(s["Ux"]))
+    assert np.abs(s["Ux"]).max() <= u0
+    vp = math.pi / 6
+    m_p, m_f = ratio * vp, CUBE**3 - vp  # rhoFluid = 1
+    common = m_p * u0 / (m_p + m_f)
+    # measured: equal to 4 digits at t = 2 (40 steps) for all four ratios
+    assert s["Ux"][-1] == pytest.approx(common, rel=5e-3)
+    assert abs(s["Uy"][-1]) < 1e-6 * u0 and abs(s["Uz"][-1]) < 1e-6 * u0
+
+
+def test_sphere_crossing_processor_boundary(tmp_path):
+    """A prescribed sphere moves across the plane between two processors:
+    forces and positions equal the serial run's."""
+    particle = ("position (0.6 1.015 1.015); velocity (1.2 0 0); "
+                "motion prescribed;")
+    serial = periodic_box_case(tmp_path, "serial", particle, end=0.6)
+    par = periodic_box_case(tmp_path, "parallel", particle, end=0.6)
+    for case in (serial, par):
+        # every pressure solve to the final tolerance: serial and parallel
+        # then differ by solver tolerance only, not by relTol 0.01
+        cases.set_entry(case / "system/fvSolution", "solvers/p/relTol", 0)
+    cases.run(serial, "superIbmFoam")
+    (par / "system/decomposeParDict").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+        "numberOfSubdomains 2; method simple;\n"
+        "simpleCoeffs { n (2 1 1); delta 0.001; }\n")
+    cases.run(par, "decomposePar", "-force")
+    cases.run(par, "superIbmFoam", parallel=2)
+    a = particle_series(serial, "sphere")
+    b = particle_series(par, "sphere")
+    # the sphere (radius 0.5) starts on processor 0 (x < 1.015) and ends
+    # beyond the plane with its whole body on processor 1's side
+    assert a["x"][0] - 0.5 < CUBE / 2 < a["x"][0] + 0.5
+    assert a["x"][-1] - 0.5 > CUBE / 2 - 0.2
+    np.testing.assert_allclose(b["x"], a["x"], rtol=1e-12)
+    # measured 1.0e-6 relative: the forcing kappa (U_p - U) is up to
+    # 1e6 times the viscous rate inside the body, so it carries the U
+    # solver's 1e-8 tolerance amplified
+    scale = np.abs(a["Fx"]).max()
+    assert np.abs(b["Fx"] - a["Fx"]).max() <= 1e-5 * scale
+    assert np.abs(b["Fy"] - a["Fy"]).max() <= 1e-5 * scale

@@ -139,7 +139,7 @@ void Foam::immersedBoundary::readParticles()
         dict,
         {"FoamFile", "rhoFluid", "gravity", "coefficients", "volumeFraction",
          "maxFractionGap", "materials", "particles", "steadyState",
-         "forcing"}
+         "forcing", "virtualMass"}
     );
 
     rhoFluid_ = dict.get<scalar>("rhoFluid");
@@ -150,6 +150,13 @@ void Foam::immersedBoundary::readParticles()
             << exit(FatalIOError);
     }
     gravity_ = dict.getOrDefault<vector>("gravity", Zero);
+    virtualMass_ = dict.getOrDefault<scalar>("virtualMass", virtualMass_);
+    if (!(virtualMass_ >= 0 && virtualMass_ <= 4))
+    {
+        FatalIOErrorInFunction(dict)
+            << "virtualMass " << virtualMass_ << " outside [0, 4]"
+            << exit(FatalIOError);
+    }
     maxFractionGap_ = dict.getOrDefault<scalar>("maxFractionGap", 1e-6);
     if (!(maxFractionGap_ > 0 && maxFractionGap_ < 0.1))
     {
@@ -319,6 +326,9 @@ void Foam::immersedBoundary::readState()
         ps.orientation[i] = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
         innerMomentum_[i] = d.get<vector>("innerMomentum");
         innerAngularMomentum_[i] = d.get<vector>("innerAngularMomentum");
+        lastAcceleration_[i] = d.getOrDefault<vector>("acceleration", Zero);
+        lastAngularAcceleration_[i] =
+            d.getOrDefault<vector>("angularAcceleration", Zero);
     }
     innerMomentumValid_ = true;
     Info<< "immersedBoundary: particle state read from "
@@ -354,6 +364,8 @@ void Foam::immersedBoundary::writeState() const
         d.add("quaternion", List<scalar>({q.w(), q.x(), q.y(), q.z()}));
         d.add("innerMomentum", innerMomentum_[i]);
         d.add("innerAngularMomentum", innerAngularMomentum_[i]);
+        d.add("acceleration", lastAcceleration_[i]);
+        d.add("angularAcceleration", lastAngularAcceleration_[i]);
         d.add("force", hydroForce_[i]);
         d.add("torque", hydroTorque_[i]);
         state.add(names_[i], d);
@@ -440,12 +452,27 @@ void Foam::immersedBoundary::innerMomenta
 
 void Foam::immersedBoundary::moveParticles(const scalar deltaT)
 {
+    const superDEM::ParticleState& ps = dem_.system().particles();
+    List<Eigen::Vector3d> u0(names_.size()), w0(names_.size());
     forAll(names_, i)
     {
-        dem_.setExternalForceTorque
-        (
-            i, toEigen(hydroForce_[i]), toEigen(hydroTorque_[i])
-        );
+        Eigen::Vector3d F(toEigen(hydroForce_[i]));
+        Eigen::Vector3d T(toEigen(hydroTorque_[i]));
+        if (ps.mode[i] == superDEM::MotionMode::Free && virtualMass_ > 0)
+        {
+            // The DEM advances m du/dt = F' + G (+ contacts); choose F' so
+            // that without contacts (1 + c) m du/dt = F + c m a_old + G
+            const scalar V = dem_.system().particleShape(i).volume();
+            const scalar m = ps.mass[i];
+            const scalar c = virtualMass_*rhoFluid_*V/m;
+            const Eigen::Vector3d G((m - rhoFluid_*V)*toEigen(gravity_));
+            const Eigen::Matrix3d I(dem_.system().worldInertia(i));
+            F = (F + c*m*toEigen(lastAcceleration_[i]) - c*G)/(1 + c);
+            T = (T + c*I*toEigen(lastAngularAcceleration_[i]))/(1 + c);
+        }
+        dem_.setExternalForceTorque(i, F, T);
+        u0[i] = ps.velocity[i];
+        w0[i] = ps.omega[i];
     }
 
     // DEM sub-steps: the contact time scale at the fastest particle speed
@@ -463,6 +490,12 @@ void Foam::immersedBoundary::moveParticles(const scalar deltaT)
         nSub = max(label(1), label(std::ceil(deltaT/dtDem)));
     }
     dem_.advance(deltaT/nSub, nSub);
+
+    forAll(names_, i)
+    {
+        lastAcceleration_[i] = toFoam(Eigen::Vector3d((ps.velocity[i] - u0[i])/deltaT));
+        lastAngularAcceleration_[i] = toFoam(Eigen::Vector3d((ps.omega[i] - w0[i])/deltaT));
+    }
 
     if (anyFree_ && (mesh_.time().timeIndex() % 100 == 1 || nSub > 1000))
     {
@@ -746,6 +779,7 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     viscousRate_(),
     maxFractionGap_(1e-6),
     innerMomentumValid_(false),
+    virtualMass_(2),
     anyMoving_(false),
     anyFree_(false),
     steadyTolerance_(0),
@@ -768,6 +802,8 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
 
     dict_.reset(new IOdictionary(io));
     readParticles();
+    dem_.setGravity(toEigen(gravity_));
+    dem_.setFluidDensity(rhoFluid_);
 
     const label n = names_.size();
     cells_.setSize(n);
@@ -777,6 +813,8 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     hydroTorque_.setSize(n, Zero);
     innerMomentum_.setSize(n, Zero);
     innerAngularMomentum_.setSize(n, Zero);
+    lastAcceleration_.setSize(n, Zero);
+    lastAngularAcceleration_.setSize(n, Zero);
 
     readState();
     readForcing();
@@ -816,6 +854,14 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     );
 
     mapParticles(false);
+
+    // A fresh start: the fluid inside moving particles is that of the
+    // initial field (a restart has read it with the particle state)
+    if (anyMoving_ && !innerMomentumValid_)
+    {
+        innerMomenta(U, innerMomentum_, innerAngularMomentum_);
+        innerMomentumValid_ = true;
+    }
 
     // Report what the scene needs
     const superDEM::ParticleState& ps = dem_.system().particles();

@@ -204,6 +204,16 @@ class immersedBoundary
         List<vector> innerAngularMomentum_;
         bool innerMomentumValid_;
 
+        //- Virtual mass coefficient C_v: free particles are advanced with
+        //  (m + C_v rho_f V) du/dt = F + C_v rho_f V a_old (Schwarz, Kempe
+        //  and Froehlich 2015), which keeps light particles stable; the
+        //  same for rotation with C_v rho_f/rho_p times the inertia
+        scalar virtualMass_;
+
+        //- Acceleration and angular acceleration of the last fluid step
+        List<vector> lastAcceleration_;
+        List<vector> lastAngularAcceleration_;
+
         //- True when any particle moves (eps recomputed every step)
         bool anyMoving_;
 
