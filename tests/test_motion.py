@@ -101,3 +101,18 @@ def test_sphere_crossing_processor_boundary(tmp_path):
     scale = np.abs(a["Fx"]).max()
     assert np.abs(b["Fx"] - a["Fx"]).max() <= 1e-5 * scale
     assert np.abs(b["Fy"] - a["Fy"]).max() <= 1e-5 * scale
+
+
+def test_moving_particle_limits_the_time_step(tmp_path):
+    """With adjustTimeStep the step keeps the particle within maxParticleCo
+    (0.5) cells per step even where the fluid Courant number allows more."""
+    case = periodic_box_case(tmp_path, "adaptive",
+                             "velocity (2 0 0); motion prescribed;", end=0.3)
+    for key, value in (("adjustTimeStep", "yes"), ("maxCo", 20), ("maxDeltaT", 1)):
+        cases.set_entry(case / "system/controlDict", key, value)
+    cases.run(case, "superIbmFoam")
+    t = particle_series(case, "sphere")["Time"]
+    dt = np.diff(t)
+    limit = 0.5 * (CUBE / 16) / 2.0
+    assert dt.max() <= limit * (1 + 1e-4)  # times are written to 6 digits
+    assert dt[-1] >= 0.99 * limit

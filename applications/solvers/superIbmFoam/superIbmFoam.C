@@ -89,6 +89,12 @@ int main(int argc, char *argv[])
         #include "readDyMControls.H"
         #include "CourantNo.H"
         #include "setDeltaT.H"
+        if (adjustTimeStep && ibm.maxDeltaT() < runTime.deltaTValue())
+        {
+            // superIbmFoam: moving particles limit the step too
+            runTime.setDeltaT(ibm.maxDeltaT());
+            Info<< "deltaT = " << runTime.deltaTValue() << " (particles)" << endl;
+        }
 
         ++runTime;
 

@@ -139,7 +139,7 @@ void Foam::immersedBoundary::readParticles()
         dict,
         {"FoamFile", "rhoFluid", "gravity", "coefficients", "volumeFraction",
          "maxFractionGap", "materials", "particles", "steadyState",
-         "forcing", "virtualMass"}
+         "forcing", "virtualMass", "maxParticleCo", "maxSubSteps"}
     );
 
     rhoFluid_ = dict.get<scalar>("rhoFluid");
@@ -151,6 +151,14 @@ void Foam::immersedBoundary::readParticles()
     }
     gravity_ = dict.getOrDefault<vector>("gravity", Zero);
     virtualMass_ = dict.getOrDefault<scalar>("virtualMass", virtualMass_);
+    maxParticleCo_ = dict.getOrDefault<scalar>("maxParticleCo", maxParticleCo_);
+    maxSubSteps_ = dict.getOrDefault<label>("maxSubSteps", maxSubSteps_);
+    if (!(maxParticleCo_ > 0) || maxSubSteps_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "maxParticleCo " << maxParticleCo_ << " and maxSubSteps "
+            << maxSubSteps_ << " must be positive" << exit(FatalIOError);
+    }
     if (!(virtualMass_ >= 0 && virtualMass_ <= 4))
     {
         FatalIOErrorInFunction(dict)
@@ -488,6 +496,13 @@ void Foam::immersedBoundary::moveParticles(const scalar deltaT)
         }
         const scalar dtDem = dem_.recommendedTimeStep(vMax);
         nSub = max(label(1), label(std::ceil(deltaT/dtDem)));
+        if (nSub > maxSubSteps_)
+        {
+            WarningInFunction
+                << nSub << " DEM sub-steps in one fluid step (maxSubSteps "
+                << maxSubSteps_ << "): use adjustTimeStep or a smaller deltaT"
+                << endl;
+        }
     }
     dem_.advance(deltaT/nSub, nSub);
 
@@ -780,6 +795,8 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     maxFractionGap_(1e-6),
     innerMomentumValid_(false),
     virtualMass_(2),
+    maxParticleCo_(0.5),
+    maxSubSteps_(1000),
     anyMoving_(false),
     anyFree_(false),
     steadyTolerance_(0),
@@ -905,6 +922,46 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::immersedBoundary::maxDeltaT() const
+{
+    if (!active() || !anyMoving_)
+    {
+        return GREAT;
+    }
+
+    const superDEM::ParticleState& ps = dem_.system().particles();
+    const scalarField& V = mesh_.V();
+    scalar dt = GREAT;
+    scalar vMax = 0.1;
+    forAll(names_, i)
+    {
+        if (ps.mode[i] == superDEM::MotionMode::Fixed)
+        {
+            continue;
+        }
+        // Smallest cell the particle covers (this processor)
+        scalar h = GREAT;
+        for (const label c : cells_[i])
+        {
+            h = min(h, Foam::cbrt(V[c]));
+        }
+        const scalar speed =
+            ps.velocity[i].norm()
+          + ps.omega[i].norm()*dem_.system().particleShape(i).boundingRadius();
+        if (speed > VSMALL && h < GREAT)
+        {
+            dt = min(dt, maxParticleCo_*h/speed);
+        }
+        vMax = max(vMax, scalar(ps.velocity[i].norm()));
+    }
+    if (anyFree_)
+    {
+        dt = min(dt, maxSubSteps_*dem_.recommendedTimeStep(vMax));
+    }
+    return returnReduce(dt, minOp<scalar>());
+}
+
 
 void Foam::immersedBoundary::addForcing(fvVectorMatrix& UEqn)
 {

@@ -61,6 +61,10 @@ Usage
     \verbatim
     rhoFluid        1.2;            // [kg/m3] kinematic p -> forces
     gravity         (0 0 0);        // [m/s2] (optional)
+    virtualMass     2;              // C_v of the free-particle update (optional)
+    maxParticleCo   0.5;            // cells a particle surface may move per
+                                    // step, with adjustTimeStep (optional)
+    maxSubSteps     1000;           // DEM sub-steps per fluid step (optional)
 
     coefficients                    // for C_D, C_L, C_T (optional)
     {
@@ -210,6 +214,12 @@ class immersedBoundary
         //  same for rotation with C_v rho_f/rho_p times the inertia
         scalar virtualMass_;
 
+        //- Time-step limits for moving particles: the fastest surface point
+        //  moves at most maxParticleCo cells per step, and a step needs at
+        //  most maxSubSteps DEM sub-steps
+        scalar maxParticleCo_;
+        label maxSubSteps_;
+
         //- Acceleration and angular acceleration of the last fluid step
         List<vector> lastAcceleration_;
         List<vector> lastAngularAcceleration_;
@@ -302,6 +312,10 @@ public:
         {
             return names_.size() > 0;
         }
+
+        //- Largest fluid time step the moving particles allow (GREAT if
+        //  none): particle Courant number and DEM sub-step count
+        scalar maxDeltaT() const;
 
         //- Add the forcing to the momentum equation (after relax())
         void addForcing(fvVectorMatrix& UEqn);
