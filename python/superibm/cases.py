@@ -73,7 +73,8 @@ def set_entry(dict_file, key, value):
 
 def number_of_cells(case):
     owner = Path(case) / "constant" / "polyMesh" / "owner"
-    for line in owner.read_text().splitlines():
+    # the header is text even in binary format
+    for line in owner.read_bytes()[:4096].decode("ascii", "replace").splitlines():
         if "note" in line and "nCells" in line:
             return int(line.split("nCells:")[1].split()[0])
     raise ValueError(f"{owner}: no nCells note")
