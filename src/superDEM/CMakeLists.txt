@@ -33,6 +33,8 @@ set(SUPERDEM_SOURCES
     src/NarrowPhase.C
     src/ContactLaw.C
     src/DemSolver.C
+    src/Insertion.C
+    src/VtkWriter.C
 )
 
 add_library(superDEM SHARED ${SUPERDEM_SOURCES})
@@ -85,6 +87,7 @@ if(SUPERDEM_BUILD_TESTS)
         testResting
         testStress
         testVolumeFraction
+        testInsertion
     )
     foreach(t ${SUPERDEM_TESTS})
         add_executable(${t} tests/${t}.C)

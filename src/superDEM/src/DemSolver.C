@@ -355,6 +355,61 @@ void DemSolver::advance(double dt, int nSubSteps)
 }
 
 
+std::vector<ContactHistoryEntry> DemSolver::contactHistory() const
+{
+    std::vector<ContactHistoryEntry> out;
+    out.reserve(history_.size());
+    for (const auto& kv : history_)
+    {
+        ContactHistoryEntry e;
+        e.first = static_cast<std::size_t>(kv.first >> 32);
+        const std::uint64_t low = kv.first & 0xffffffffull;
+        e.wall = (low & 0x80000000ull) != 0;
+        e.second = static_cast<std::size_t>(e.wall ? (low & 0x7fffffffull) : low);
+        e.touching = kv.second.touching;
+        e.spring = kv.second.xi;
+        e.normal = kv.second.normal;
+        out.push_back(e);
+    }
+    std::sort
+    (
+        out.begin(), out.end(),
+        [](const ContactHistoryEntry& a, const ContactHistoryEntry& b)
+        {
+            if (a.wall != b.wall) return b.wall;
+            if (a.first != b.first) return a.first < b.first;
+            return a.second < b.second;
+        }
+    );
+    return out;
+}
+
+
+void DemSolver::restoreContacts(const std::vector<ContactHistoryEntry>& history)
+{
+    const std::size_t n = system_.size();
+    const std::size_t nWalls = system_.walls().size();
+    history_.clear();
+    for (const ContactHistoryEntry& e : history)
+    {
+        if (e.first >= n || (e.wall ? e.second >= nWalls : e.second >= n))
+        {
+            std::ostringstream os;
+            os << "DemSolver::restoreContacts: record (" << e.first << ", "
+               << e.second << (e.wall ? " wall" : "") << ") out of range";
+            throw std::out_of_range(os.str());
+        }
+        ContactRecord rec;
+        rec.xi = e.spring;
+        rec.normal = e.normal;
+        rec.touching = e.touching;
+        rec.visited = true;
+        history_[e.wall ? wallKey(e.first, e.second) : pairKey(e.first, e.second)] = rec;
+    }
+    forcesValid_ = true;
+}
+
+
 TimeStepReport DemSolver::timeStep(double impactSpeed) const
 {
     const ParticleState& p = system_.particles();

@@ -78,6 +78,24 @@ struct SolverStatistics
 };
 
 
+//- One record of the contact history (for exact restarts)
+struct ContactHistoryEntry
+{
+    //- First particle
+    std::size_t first;
+    //- Second particle, or the wall index when wall is true
+    std::size_t second;
+    //- True for a particle-wall record
+    bool wall;
+    //- True while the bodies touch (the spring below is loaded)
+    bool touching;
+    //- Tangential spring [m]
+    Eigen::Vector3d spring;
+    //- Last normal (warm start of the narrow phase)
+    Eigen::Vector3d normal;
+};
+
+
 class DemSolver
 {
 public:
@@ -167,6 +185,21 @@ public:
 
         //- Number of pair/wall records in the contact history
         std::size_t historySize() const { return history_.size(); }
+
+
+    // Restart
+
+        //- The contact history, sorted by (wall, first, second)
+        std::vector<ContactHistoryEntry> contactHistory() const;
+
+        //- Replace the contact history and mark the contact forces and
+        //  torques now in system().particles() as those of the current
+        //  state, so the next advance() continues exactly where the run
+        //  that wrote them stopped (throws on indices out of range)
+        void restoreContacts(const std::vector<ContactHistoryEntry>& history);
+
+        //- Set the simulated time (e.g. on restart)
+        void setTime(double t) { time_ = t; }
 
 
 private:
