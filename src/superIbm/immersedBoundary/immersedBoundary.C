@@ -12,134 +12,11 @@ License
 #include "Time.H"
 
 
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace Foam
-{
-namespace
-{
-
-//- Fail on keywords a dictionary does not know (catches typos)
-void checkKeywords(const Foam::dictionary& dict, const Foam::wordList& allowed)
-{
-    for (const Foam::entry& e : dict)
-    {
-        if (!allowed.found(e.keyword()))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Unknown entry '" << e.keyword() << "' in "
-                << dict.name() << nl << "    Allowed: " << allowed
-                << Foam::exit(Foam::FatalIOError);
-        }
-    }
-}
-
-superDEM::MotionMode readMotion(const Foam::dictionary& dict)
-{
-    const Foam::word motion(dict.get<Foam::word>("motion"));
-    if (motion == "fixed") return superDEM::MotionMode::Fixed;
-    if (motion == "prescribed") return superDEM::MotionMode::Prescribed;
-    if (motion == "free") return superDEM::MotionMode::Free;
-
-    FatalIOErrorInFunction(dict)
-        << "motion '" << motion << "' in " << dict.name()
-        << ": expected fixed, prescribed or free"
-        << Foam::exit(Foam::FatalIOError);
-    return superDEM::MotionMode::Fixed;
-}
-
-Eigen::Quaterniond readOrientation(const Foam::dictionary& dict)
-{
-    if (dict.found("quaternion"))
-    {
-        const Foam::List<Foam::scalar> q(dict.get<Foam::List<Foam::scalar>>("quaternion"));
-        if (q.size() != 4 || Foam::mag(q[0]) + Foam::mag(q[1])
-          + Foam::mag(q[2]) + Foam::mag(q[3]) < Foam::VSMALL)
-        {
-            FatalIOErrorInFunction(dict)
-                << "quaternion in " << dict.name()
-                << " needs four numbers (w x y z), not all zero"
-                << Foam::exit(Foam::FatalIOError);
-        }
-        return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
-    }
-    if (dict.found("orientation"))
-    {
-        const Foam::dictionary& o = dict.subDict("orientation");
-        checkKeywords(o, {"axis", "angle"});
-        const vector axis(o.get<vector>("axis"));
-        if (Foam::mag(axis) < Foam::VSMALL)
-        {
-            FatalIOErrorInFunction(o)
-                << "orientation axis in " << dict.name() << " is zero"
-                << Foam::exit(Foam::FatalIOError);
-        }
-        const Foam::scalar angle = Foam::degToRad(o.get<Foam::scalar>("angle"));
-        return Eigen::Quaterniond
-        (
-            Eigen::AngleAxisd(angle, toEigen(axis/Foam::mag(axis)))
-        );
-    }
-    return Eigen::Quaterniond::Identity();
-}
-
-superDEM::Superquadric readShape(const Foam::dictionary& dict)
-{
-    const Foam::word shape(dict.get<Foam::word>("shape"));
-    try
-    {
-        if (shape == "sphere")
-        {
-            const Foam::scalar d = dict.get<Foam::scalar>("diameter");
-            if (!(d > 0))
-            {
-                FatalIOErrorInFunction(dict)
-                    << "diameter " << d << " in " << dict.name()
-                    << " must be positive" << Foam::exit(Foam::FatalIOError);
-            }
-            return superDEM::Superquadric::sphere(0.5*d);
-        }
-        if (shape == "superquadric")
-        {
-            const vector h(dict.get<vector>("halfLengths"));
-            return superDEM::Superquadric
-            (
-                h.x(), h.y(), h.z(),
-                dict.get<Foam::scalar>("epsilon1"),
-                dict.get<Foam::scalar>("epsilon2")
-            );
-        }
-    }
-    catch (const std::invalid_argument& err)
-    {
-        FatalIOErrorInFunction(dict)
-            << "shape of " << dict.name() << ": " << err.what()
-            << Foam::exit(Foam::FatalIOError);
-    }
-
-    FatalIOErrorInFunction(dict)
-        << "shape '" << shape << "' in " << dict.name()
-        << ": expected sphere or superquadric"
-        << Foam::exit(Foam::FatalIOError);
-    return superDEM::Superquadric::sphere(1);
-}
-
-} // End anonymous namespace
-} // End namespace Foam
-
-
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::immersedBoundary::readParticles()
 {
     const dictionary& dict = dict_();
-
-    checkKeywords
-    (
-        dict,
-        {"FoamFile", "rhoFluid", "gravity", "coefficients", "volumeFraction",
-         "maxFractionGap", "materials", "particles"}
-    );
 
     rhoFluid_ = dict.get<scalar>("rhoFluid");
     if (!(rhoFluid_ > 0))
@@ -148,7 +25,6 @@ void Foam::immersedBoundary::readParticles()
             << "rhoFluid " << rhoFluid_ << " must be positive"
             << exit(FatalIOError);
     }
-    gravity_ = dict.getOrDefault<vector>("gravity", Zero);
     maxFractionGap_ = dict.getOrDefault<scalar>("maxFractionGap", 1e-6);
     if (!(maxFractionGap_ > 0 && maxFractionGap_ < 0.1))
     {
@@ -158,7 +34,7 @@ void Foam::immersedBoundary::readParticles()
     }
 
     const dictionary coeffs(dict.subOrEmptyDict("coefficients"));
-    checkKeywords(coeffs, {"Uref", "dragDirection", "liftDirection"});
+    particleInput::checkKeywords(coeffs, {"Uref", "dragDirection", "liftDirection"});
     Uref_ = coeffs.getOrDefault<scalar>("Uref", 1);
     dragDir_ = coeffs.getOrDefault<vector>("dragDirection", vector(1, 0, 0));
     liftDir_ = coeffs.getOrDefault<vector>("liftDirection", vector(0, 1, 0));
@@ -179,188 +55,55 @@ void Foam::immersedBoundary::readParticles()
     liftDir_ /= mag(liftDir_);
 
     const dictionary vfDict(dict.subOrEmptyDict("volumeFraction"));
-    checkKeywords(vfDict, {"maxDepth", "refineBand"});
+    particleInput::checkKeywords(vfDict, {"maxDepth", "refineBand"});
     cellMap_.reset(new particleCellMap(mesh_, vfDict));
 
-    // Materials
-    const dictionary& matDicts = dict.subDict("materials");
-    HashTable<label> materialIndex;
-    HashTable<superDEM::Material> materialData;
-    for (const entry& e : matDicts)
+    // Gravity, materials, interactions, walls, particles, insertions:
+    // the description shared with superDEMFoam
+    input_.reset
+    (
+        new particleInput
+        (
+            dict,
+            dem_.system(),
+            {"rhoFluid", "coefficients", "volumeFraction", "maxFractionGap"}
+        )
+    );
+    names_ = input_->names();
+    gravity_ = input_->gravity();
+    dem_.setGravity(toEigen(gravity_));
+    dem_.setFluidDensity(rhoFluid_);
+
+    const superDEM::ParticleState& ps = dem_.system().particles();
+    forAll(names_, i)
     {
-        if (!e.isDict())
-        {
-            FatalIOErrorInFunction(matDicts)
-                << "materials: '" << e.keyword() << "' is not a dictionary"
-                << exit(FatalIOError);
-        }
-        const dictionary& m = e.dict();
-        checkKeywords(m, {"density", "youngsModulus", "poissonsRatio"});
-        const superDEM::Material mat
-        (
-            m.get<scalar>("density"),
-            m.getOrDefault<scalar>("youngsModulus", 1e7),
-            m.getOrDefault<scalar>("poissonsRatio", 0.3)
-        );
-        if (!(mat.density > 0) || !(mat.youngsModulus > 0)
-         || !(mat.poissonRatio > -1 && mat.poissonRatio < 0.5))
-        {
-            FatalIOErrorInFunction(m)
-                << "material " << e.keyword() << ": density and youngsModulus"
-                << " must be positive, poissonsRatio in (-1, 0.5)"
-                << exit(FatalIOError);
-        }
-        materialData.insert(e.keyword(), mat);
+        anyMoving_ = anyMoving_ || ps.mode[i] != superDEM::MotionMode::Fixed;
+        anyFree_ = anyFree_ || ps.mode[i] == superDEM::MotionMode::Free;
     }
-
-    // Particles
-    const dictionary& partDicts = dict.subDict("particles");
-    DynamicList<word> names;
-    for (const entry& e : partDicts)
-    {
-        if (!e.isDict())
-        {
-            FatalIOErrorInFunction(partDicts)
-                << "particles: '" << e.keyword() << "' is not a dictionary"
-                << exit(FatalIOError);
-        }
-        const dictionary& p = e.dict();
-        checkKeywords
-        (
-            p,
-            {"shape", "diameter", "halfLengths", "epsilon1", "epsilon2",
-             "material", "density", "position", "orientation", "quaternion",
-             "velocity", "angularVelocity", "motion"}
-        );
-
-        const superDEM::Superquadric shape(readShape(p));
-
-        const word matName(p.get<word>("material"));
-        if (!materialData.found(matName))
-        {
-            FatalIOErrorInFunction(p)
-                << "material '" << matName << "' of particle " << e.keyword()
-                << " is not in materials " << materialData.sortedToc()
-                << exit(FatalIOError);
-        }
-        superDEM::Material mat(materialData[matName]);
-        word key(matName);
-        if (p.found("density"))
-        {
-            mat.density = p.get<scalar>("density");
-            if (!(mat.density > 0))
-            {
-                FatalIOErrorInFunction(p)
-                    << "density of particle " << e.keyword()
-                    << " must be positive" << exit(FatalIOError);
-            }
-            key = matName + "@" + Foam::name(mat.density);
-        }
-        if (!materialIndex.found(key))
-        {
-            materialIndex.insert(key, dem_.system().materials().addMaterial(mat));
-        }
-
-        const superDEM::MotionMode mode(readMotion(p));
-        const vector x(p.get<vector>("position"));
-        const vector v(p.getOrDefault<vector>("velocity", Zero));
-        const vector w(p.getOrDefault<vector>("angularVelocity", Zero));
-
-        const label s = dem_.system().addShape(shape);
-        const label i = dem_.system().addParticle
-        (
-            s,
-            materialIndex[key],
-            toEigen(x),
-            readOrientation(p),
-            toEigen(v),
-            toEigen(w),
-            mode
-        );
-        dem_.system().particles().prescribedVelocity[i] = toEigen(v);
-        dem_.system().particles().prescribedOmega[i] = toEigen(w);
-
-        names.append(e.keyword());
-        anyMoving_ = anyMoving_ || mode != superDEM::MotionMode::Fixed;
-        anyFree_ = anyFree_ || mode == superDEM::MotionMode::Free;
-    }
-    names_.transfer(names);
 }
 
 
 void Foam::immersedBoundary::readState()
 {
-    const Time& runTime = mesh_.time();
-    IOobject io
-    (
-        "particleState",
-        runTime.timeName(),
-        "uniform",
-        runTime,
-        IOobject::READ_IF_PRESENT,
-        IOobject::NO_WRITE,
-        false
-    );
-    if (!io.typeHeaderOk<IOdictionary>(true))
+    const autoPtr<IOdictionary> state(input_->readState(mesh_.time(), dem_));
+    if (!state.valid())
     {
         return;
     }
-
-    const IOdictionary state(io);
-    superDEM::ParticleState& ps = dem_.system().particles();
-    forAll(names_, i)
-    {
-        const dictionary& d = state.subDict(names_[i]);
-        const List<scalar> q(d.get<List<scalar>>("quaternion"));
-        ps.position[i] = toEigen(d.get<vector>("position"));
-        ps.velocity[i] = toEigen(d.get<vector>("velocity"));
-        ps.omega[i] = toEigen(d.get<vector>("angularVelocity"));
-        ps.orientation[i] = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
-        innerMomentum_[i] = d.get<vector>("innerMomentum");
-        innerAngularMomentum_[i] = d.get<vector>("innerAngularMomentum");
-    }
+    innerMomentum_ = state->get<List<vector>>("innerMomentum");
+    innerAngularMomentum_ = state->get<List<vector>>("innerAngularMomentum");
     innerMomentumValid_ = true;
-    Info<< "immersedBoundary: particle state read from "
-        << io.objectPath() << endl;
 }
 
 
 void Foam::immersedBoundary::writeState() const
 {
-    const Time& runTime = mesh_.time();
-    IOdictionary state
-    (
-        IOobject
-        (
-            "particleState",
-            runTime.timeName(),
-            "uniform",
-            runTime,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        )
-    );
-
-    const superDEM::ParticleState& ps = dem_.system().particles();
-    forAll(names_, i)
-    {
-        dictionary d;
-        const Eigen::Quaterniond& q = ps.orientation[i];
-        d.add("position", toFoam(ps.position[i]));
-        d.add("velocity", toFoam(ps.velocity[i]));
-        d.add("angularVelocity", toFoam(ps.omega[i]));
-        d.add("quaternion", List<scalar>({q.w(), q.x(), q.y(), q.z()}));
-        d.add("innerMomentum", innerMomentum_[i]);
-        d.add("innerAngularMomentum", innerAngularMomentum_[i]);
-        d.add("force", hydroForce_[i]);
-        d.add("torque", hydroTorque_[i]);
-        state.add(names_[i], d);
-    }
-    state.regIOobject::writeObject
-    (
-        IOstream::ASCII, IOstream::currentVersion, IOstream::UNCOMPRESSED, true
-    );
+    dictionary extra;
+    extra.add("innerMomentum", innerMomentum_);
+    extra.add("innerAngularMomentum", innerAngularMomentum_);
+    extra.add("hydroForce", hydroForce_);
+    extra.add("hydroTorque", hydroTorque_);
+    input_->writeState(mesh_.time(), dem_, extra);
 }
 
 

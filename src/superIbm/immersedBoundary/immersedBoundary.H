@@ -105,6 +105,7 @@ SourceFiles
 #include "PtrList.H"
 
 #include "particleCellMap.H"
+#include "particleInput.H"
 #include "superDEM/DemSolver.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -136,6 +137,9 @@ class immersedBoundary
         scalar Uref_;
         vector dragDir_;
         vector liftDir_;
+
+        //- The particle description shared with superDEMFoam
+        autoPtr<particleInput> input_;
 
         //- Particle names, in particle order
         wordList names_;

@@ -1,0 +1,132 @@
+/*---------------------------------------------------------------------------*\
+  superIbmFoam: particle-resolved DNS of superquadric particles
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later (as OpenFOAM).
+
+Application
+    superDEMFoam
+
+Group
+    grpDiscreteMethodsSolvers
+
+Description
+    DEM-only driver of libsuperDEM: superquadric particles under gravity
+    with Hertz-Mindlin contacts between each other and with plane walls, no
+    fluid and no mesh. It reads the particle description superIbmFoam
+    reads, constant/particleProperties (see particleInput.H; the fluid
+    entries are accepted and ignored), so a bed packed here is the initial
+    state of a coupled run.
+
+    One time step of controlDict is one DEM step; deltaT may be a number or
+    'auto' (DemSolver::recommendedTimeStep at impactSpeed). Every written
+    time holds uniform/particleState (exact restart: startFrom latestTime)
+    and VTK/particles_<time>.vtp with VTK/particles.vtp.series for ParaView.
+    The log has a progress line every progressInterval steps.
+
+Usage
+    system/controlDict, besides the usual entries:
+    \verbatim
+    deltaT              auto;   // or the DEM step [s]
+    impactSpeed         2;      // [m/s] speed for deltaT auto (default 1)
+    progressInterval    2000;   // steps between log lines (default 1000)
+    settledKineticEnergy 1e-6;  // [J/kg] stop (and write) once the kinetic
+    settledAfter        0.2;    // energy per mass is below, after this time
+    vtkSegments         16;     // surface resolution, 0: no VTK (default 16)
+    \endverbatim
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+#include "IFstream.H"
+#include "OSspecific.H"
+
+#include "particleInput.H"
+#include "eigenConversion.H"
+#include "superDEM/DemSolver.H"
+#include "superDEM/VtkWriter.H"
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "DEM-only driver of libsuperDEM: superquadric particles, walls,"
+        " gravity; reads constant/particleProperties"
+    );
+    argList::noParallel();
+
+    #include "setRootCase.H"
+    #include "createDemTime.H"
+    #include "createParticles.H"
+
+    const fileName vtkDir(runTime.path()/"VTK");
+    superDEM::VtkWriter vtk(max(vtkSegments, label(4)));
+    superDEM::VtkSeries series(vtkDir/"particles.vtp.series");
+    if (vtkSegments > 0)
+    {
+        mkDir(vtkDir);
+        series.read(runTime.value());
+        if (!restarted)
+        {
+            #include "writeParticles.H"
+        }
+    }
+
+    const scalar dt = runTime.deltaTValue();
+    const label firstIndex = runTime.timeIndex();
+    const scalar cpu0 = runTime.elapsedCpuTime();
+
+    Info<< "Starting time loop" << nl << endl;
+    while (runTime.run())
+    {
+        ++runTime;
+        dem.advance(dt, 1);
+
+        const scalar ekin = dem.system().kineticEnergy();
+        const bool settled =
+            settledEnergy > 0 && runTime.value() >= settledAfter
+         && ekin <= settledEnergy*freeMass;
+        if (settled)
+        {
+            runTime.writeAndEnd();
+        }
+
+        const label done = runTime.timeIndex() - firstIndex;
+        if (done % progressInterval == 0 || runTime.writeTime())
+        {
+            const superDEM::SolverStatistics& s = dem.statistics();
+            Info<< "Time = " << runTime.timeName() << "  step " << runTime.timeIndex()
+                << "  Ekin = " << ekin << " J (" << ekin/max(freeMass, VSMALL)
+                << " J/kg)  maxOverlap = " << s.maxRelativeOverlap
+                << "  contacts = " << label(s.particleContacts) << " + "
+                << label(s.wallContacts) << " wall  ExecutionTime = "
+                << runTime.elapsedCpuTime() << " s" << endl;
+        }
+        if (runTime.writeTime())
+        {
+            #include "writeParticles.H"
+        }
+        if (settled)
+        {
+            Info<< "superDEMFoam: settled at " << runTime.timeName()
+                << " s (kinetic energy below " << settledEnergy << " J/kg)" << endl;
+        }
+    }
+
+    const label nSteps = runTime.timeIndex() - firstIndex;
+    const scalar cpu = runTime.elapsedCpuTime() - cpu0;
+    Info<< nl << "superDEMFoam: " << nSteps << " steps of " << dt << " s, "
+        << nParticles << " particles, " << cpu << " s CPU: "
+        << (cpu > 0 ? scalar(nSteps)*nParticles/cpu : scalar(0))
+        << " particle-steps/s" << nl << "End" << nl << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,220 @@
+/*---------------------------------------------------------------------------*\
+  superIbmFoam: particle-resolved DNS of superquadric particles
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later (as OpenFOAM).
+
+Class
+    Foam::particleInput
+
+Description
+    Reads the particle description of constant/particleProperties (gravity,
+    materials, interactions, walls, named particles and insertions) into a
+    superDEM::ParticleSystem, and reads and writes the particle state of
+    <time>/uniform/particleState. The coupled solver (immersedBoundary) and
+    the DEM-only driver (superDEMFoam) both use it, so one file describes
+    the particles for both; each caller names the further top-level entries
+    it reads itself. Every entry is checked: unknown keywords, missing or
+    out-of-range values, particles that overlap each other or cross a wall
+    stop with a FatalIOError naming the entry.
+
+    The state holds, per particle in particle order, the position, velocity,
+    angular velocity, orientation and contact force and torque, and the
+    contact history (tangential springs and last normals), at full precision
+    (17 digits), so a restart continues bit for bit. Callers add their own
+    lists (e.g. the hydrodynamic loads) through the extra dictionary.
+
+Usage
+    constant/particleProperties (entries read here; all optional except
+    materials):
+    \verbatim
+    gravity         (0 0 -9.81);        // [m/s2]
+
+    materials
+    {
+        glass { density 772.5; youngsModulus 1e7; poissonsRatio 0.3; }
+        perspex { density 1190; }       // E = 1e7, nu = 0.3 by default
+    }
+
+    interactions                        // absent: e 0.5, mu 0.4, mu_r 0
+    {
+        default { restitution 0.5; friction 0.4; rollingFriction 0.05; }
+        beadWall
+        {
+            materials       (glass perspex);
+            restitution     0.5;
+            friction        0.3;
+            rollingFriction 0.05;       // (optional, default 0)
+        }
+    }
+
+    walls                               // planes, normals into the domain
+    {
+        bed   { type box; min (0 0 0); max (0.11 0.11 0.41); material perspex; }
+        lid   { type plane; point (0 0 0.3); normal (0 0 -1); material perspex; }
+    }
+
+    particles                           // named particles
+    {
+        sphere
+        {
+            shape           sphere;     // sphere | superquadric
+            diameter        0.1;        // sphere
+            // halfLengths  (a b c); epsilon1 1; epsilon2 1;  // superquadric
+            material        glass;
+            density         1000;       // (optional) overrides material
+            position        (0 0 0);
+            orientation     { axis (0 0 1); angle 0; }  // [deg] (optional)
+            // quaternion   (1 0 0 0);  // w x y z, alternative to the above
+            velocity        (0 0 0);    // (optional)
+            angularVelocity (0 0 0);    // [rad/s] (optional)
+            motion          free;       // fixed | prescribed | free
+        }
+    }
+
+    insertion                           // particles <name>_<k>, k = 0, 1, ...
+    {
+        beads
+        {
+            method      random;         // random (sequential) | lattice
+            min         (0 0 0);        // region the particles lie inside
+            max         (0.11 0.11 0.3);
+            number      3544;           // or: mass 0.535; [kg], rounded
+            seed        1;              // (optional)
+            maxAttempts 1000;           // random: tries per particle (optional)
+            spacing     1.05;           // lattice: pitch/bounding diameter (optional)
+            jitter      0.2;            // lattice: random shift (optional)
+            particle                    // as under particles, no position;
+            {                           // orientation may be 'random'
+                shape sphere; diameter 7.2e-3; material glass;
+                orientation random; motion free;
+            }
+        }
+    }
+    \endverbatim
+
+SourceFiles
+    particleInput.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef particleInput_H
+#define particleInput_H
+
+#include "dictionary.H"
+#include "IOdictionary.H"
+#include "Time.H"
+#include "wordList.H"
+#include "autoPtr.H"
+#include "Tuple2.H"
+
+#include "superDEM/DemSolver.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class particleInput Declaration
+\*---------------------------------------------------------------------------*/
+
+class particleInput
+{
+    // Private data
+
+        //- Particle names, in particle order
+        wordList names_;
+
+        //- Gravity [m/s2]
+        vector gravity_;
+
+        //- Number of particles from each insertion
+        List<Tuple2<word, label>> inserted_;
+
+
+    // Private Member Functions
+
+        //- Materials, interactions, walls, particles, insertions
+        void read(const dictionary& dict, superDEM::ParticleSystem& ps);
+
+        //- Stop if particles overlap each other or cross a wall
+        void checkOverlaps
+        (
+            const dictionary& dict,
+            const superDEM::ParticleSystem& ps
+        ) const;
+
+
+public:
+
+    // Static Member Functions
+
+        //- Fail with a FatalIOError on keywords of dict not in allowed
+        static void checkKeywords
+        (
+            const dictionary& dict,
+            const wordList& allowed
+        );
+
+
+    // Constructors
+
+        //- Read dict into ps (which should be empty). callerKeywords: the
+        //  further top-level entries the caller reads (all others are
+        //  errors)
+        particleInput
+        (
+            const dictionary& dict,
+            superDEM::ParticleSystem& ps,
+            const wordList& callerKeywords
+        );
+
+
+    // Member Functions
+
+        //- Particle names, in particle order
+        const wordList& names() const
+        {
+            return names_;
+        }
+
+        //- Gravity [m/s2]
+        const vector& gravity() const
+        {
+            return gravity_;
+        }
+
+        //- Insertion names and the number each inserted
+        const List<Tuple2<word, label>>& inserted() const
+        {
+            return inserted_;
+        }
+
+        //- Overwrite the state of dem from <timeName>/uniform/particleState
+        //  if that file exists; returns it (for the caller's own entries),
+        //  or an empty pointer when there is none
+        autoPtr<IOdictionary> readState
+        (
+            const Time& runTime,
+            superDEM::DemSolver& dem
+        ) const;
+
+        //- Write the state of dem, and the entries of extra, into
+        //  <timeName>/uniform/particleState
+        void writeState
+        (
+            const Time& runTime,
+            const superDEM::DemSolver& dem,
+            const dictionary& extra = dictionary::null
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
