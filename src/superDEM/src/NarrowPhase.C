@@ -119,21 +119,36 @@ ContactGeometry bodyBody
     const double size = A.shape->boundingRadius() + B.shape->boundingRadius();
     const double gradTol = s.tolerance*size;
 
+    // Support points of A along m and of B along -m; returns the projected
+    // overlap m.(s_A - s_B)
+    auto evaluate = [&A, &B]
+    (
+        const Eigen::Vector3d& m, Eigen::Vector3d& sA, Eigen::Vector3d& sB
+    )
+    {
+        sA = A.supportPoint(m);
+        sB = B.supportPoint(-m);
+        return m.dot(sA - sB);
+    };
+
     // ---- starting normal: warm start, else best of the candidate axes
     Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
+    Eigen::Vector3d pA = Eigen::Vector3d::Zero(), pB = Eigen::Vector3d::Zero();
     double delta = 1e300;
     auto consider = [&](Eigen::Vector3d c)
     {
         const double len = c.norm();
         if (!(len > 0.0)) return;
         c /= len;
-        const double dc = projectedOverlap(A, B, c);
-        if (dc < delta) { delta = dc; n = c; }
+        Eigen::Vector3d cA, cB;
+        const double dc = evaluate(c, cA, cB);
+        if (dc < delta) { delta = dc; n = c; pA = cA; pB = cB; }
     };
     if (warmNormal) consider(*warmNormal);
-    consider(d);
-    if (!warmNormal || delta > 0.0)
+    if (!warmNormal || !(delta < 1e300))
     {
+        // New contact: the centre line and the six face axes
+        consider(d);
         for (int k = 0; k < 3; ++k)
         {
             Eigen::Vector3d ea = A.rotation.col(k);
@@ -155,12 +170,15 @@ ContactGeometry bodyBody
         return g;
     }
 
-    // ---- damped Newton on the unit sphere
+    // ---- damped Newton on the unit sphere. Support points at the current
+    // normal are kept from the last evaluation; the Hessian is a forward
+    // difference (its O(h) error only affects the convergence rate, not
+    // the converged normal)
     const double fdStep = 1e-6;
     int it = 0;
     for (; it < s.maxIterations; ++it)
     {
-        const Eigen::Vector3d G = supportDifference(A, B, n);
+        const Eigen::Vector3d G = pA - pB;
         delta = n.dot(G);
         const Eigen::Vector3d t1 = n.unitOrthogonal();
         const Eigen::Vector3d t2 = n.cross(t1);
@@ -172,9 +190,7 @@ ContactGeometry bodyBody
         for (int j = 0; j < 2; ++j)
         {
             const Eigen::Vector3d tj = (j == 0) ? t1 : t2;
-            const Eigen::Vector3d dG =
-                (supportDifference(A, B, (n + fdStep*tj).normalized())
-               - supportDifference(A, B, (n - fdStep*tj).normalized()))/(2.0*fdStep);
+            const Eigen::Vector3d dG = (supportDifference(A, B, (n + fdStep*tj).normalized()) - G)/fdStep;
             H(0, j) = t1.dot(dG);
             H(1, j) = t2.dot(dG);
         }
@@ -199,22 +215,25 @@ ContactGeometry bodyBody
         const double maxStep = 0.3;
         if (step.norm() > maxStep) step *= maxStep/step.norm();
 
-        // Armijo backtracking
+        // Armijo backtracking (a dozen halvings: beyond that the step is
+        // below the kink scale of a blocky shape and the depth is converged)
         const double slope = grad.dot(step);
         double alpha = 1.0;
         bool accepted = false;
-        Eigen::Vector3d nNew = n;
+        Eigen::Vector3d nNew = n, aNew = pA, bNew = pB;
         double deltaNew = delta;
-        for (int ls = 0; ls < 30; ++ls)
+        for (int ls = 0; ls < 12; ++ls)
         {
             nNew = (n + alpha*(step(0)*t1 + step(1)*t2)).normalized();
-            deltaNew = projectedOverlap(A, B, nNew);
+            deltaNew = evaluate(nNew, aNew, bNew);
             if (deltaNew <= delta + 1e-4*alpha*slope) { accepted = true; break; }
             alpha *= 0.5;
         }
         if (!accepted) { g.converged = grad.norm() <= 1e3*gradTol; break; }
         const double decrease = delta - deltaNew;
         n = nNew;
+        pA = aNew;
+        pB = bNew;
         delta = deltaNew;
         if (decrease <= 1e-13*size && delta >= 0.0)
         {
@@ -236,8 +255,6 @@ ContactGeometry bodyBody
         }
     }
 
-    const Eigen::Vector3d pA = A.supportPoint(n);
-    const Eigen::Vector3d pB = B.supportPoint(-n);
     g.normal = n;
     g.overlap = n.dot(pA - pB);
     g.touching = g.overlap > 0.0;

@@ -60,11 +60,44 @@ inline double superellipseSupport
         if (aP >= aQ) { X = signOf(P); Y = 0.0; return aP; }
         X = 0.0; Y = signOf(Q); return aQ;
     }
-    const double q = 2.0/(2.0 - e);           // dual exponent
-    const double h = scaledNorm(aP, aQ, q);
-    if (h <= 0.0) { X = 0.0; Y = 0.0; return 0.0; }
-    X = signOf(P)*powUnit(aP/h, q - 1.0);
-    Y = signOf(Q)*powUnit(aQ/h, q - 1.0);
+    if (e == 1.0)
+    {
+        // Circle: dual exponent 2, no powers (the ellipsoid and cylinder
+        // cross-sections)
+        const double h = std::sqrt(aP*aP + aQ*aQ);
+        if (h <= 0.0) { X = 0.0; Y = 0.0; return 0.0; }
+        X = P/h;
+        Y = Q/h;
+        return h;
+    }
+    // Dual exponent q: h = (|P|^q + |Q|^q)^(1/q), maximiser (|P|/h)^(q-1).
+    // With m = max, r = min/m and L = log(1 + r^q): h = m e^(L/q), the
+    // larger component e^(-(q-1)L/q) and the smaller r^(q-1) e^(-(q-1)L/q),
+    // so one log, two exp and one log1p in all.
+    const double q = 2.0/(2.0 - e);
+    const double m = std::max(aP, aQ);
+    if (m <= 0.0) { X = 0.0; Y = 0.0; return 0.0; }
+    const double r = std::min(aP, aQ)/m;
+    double rq = 0.0, rq1 = 0.0;
+    if (r > 0.0)
+    {
+        const double lr = std::log(r);
+        rq1 = std::exp((q - 1.0)*lr);
+        rq = rq1*r;
+    }
+    const double L = std::log1p(rq);
+    const double big = std::exp(-(q - 1.0)/q*L);
+    const double h = m*std::exp(L/q);
+    if (aP >= aQ)
+    {
+        X = signOf(P)*big;
+        Y = signOf(Q)*rq1*big;
+    }
+    else
+    {
+        X = signOf(P)*rq1*big;
+        Y = signOf(Q)*big;
+    }
     return h;
 }
 
