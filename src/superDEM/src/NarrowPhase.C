@@ -215,14 +215,15 @@ ContactGeometry bodyBody
         const double maxStep = 0.3;
         if (step.norm() > maxStep) step *= maxStep/step.norm();
 
-        // Armijo backtracking (a dozen halvings: beyond that the step is
-        // below the kink scale of a blocky shape and the depth is converged)
+
+        // Armijo backtracking (six halvings: a step that still fails is
+        // stopped by a kink of a blocky shape, where the depth is converged)
         const double slope = grad.dot(step);
         double alpha = 1.0;
         bool accepted = false;
         Eigen::Vector3d nNew = n, aNew = pA, bNew = pB;
         double deltaNew = delta;
-        for (int ls = 0; ls < 12; ++ls)
+        for (int ls = 0; ls < 6; ++ls)
         {
             nNew = (n + alpha*(step(0)*t1 + step(1)*t2)).normalized();
             deltaNew = evaluate(nNew, aNew, bNew);
@@ -235,7 +236,7 @@ ContactGeometry bodyBody
         pA = aNew;
         pB = bNew;
         delta = deltaNew;
-        if (decrease <= 1e-13*size && delta >= 0.0)
+        if (decrease <= 1e-9*size && delta >= 0.0)
         {
             // Stagnation at a kink or flat point of a support function
             // (blocky shapes): the depth is converged, the normal may
