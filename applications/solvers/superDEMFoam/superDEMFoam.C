@@ -73,7 +73,11 @@ int main(int argc, char *argv[])
         series.read(runTime.value());
         if (!restarted)
         {
-            #include "writeParticles.H"
+            // The initial frame (no state: the dictionary is the state)
+            const word file("particles_" + runTime.timeName() + ".vtp");
+            vtk.write(dem.system(), vtkDir/file);
+            series.add(runTime.value(), file);
+            series.write();
         }
     }
 

@@ -98,11 +98,14 @@ void Foam::immersedBoundary::readState()
 
 void Foam::immersedBoundary::writeState() const
 {
+    // Full precision (entries keep the precision they are added with)
+    const unsigned int precision = IOstream::defaultPrecision(17);
     dictionary extra;
     extra.add("innerMomentum", innerMomentum_);
     extra.add("innerAngularMomentum", innerAngularMomentum_);
     extra.add("hydroForce", hydroForce_);
     extra.add("hydroTorque", hydroTorque_);
+    IOstream::defaultPrecision(precision);
     input_->writeState(mesh_.time(), dem_, extra);
 }
 

@@ -778,6 +778,10 @@ void Foam::particleInput::writeState
         )
     );
 
+    // Full precision: a restart continues bit for bit. Entries are turned
+    // into tokens when added, so the precision is raised before that
+    const unsigned int precision = IOstream::defaultPrecision(17);
+
     const superDEM::ParticleState& ps = dem.system().particles();
     const label n = names_.size();
     List<vector> x(n), v(n), w(n), F(n), T(n);
@@ -822,8 +826,6 @@ void Foam::particleInput::writeState
 
     state.merge(extra);
 
-    // Full precision: a restart continues bit for bit
-    const unsigned int precision = IOstream::defaultPrecision(17);
     state.regIOobject::writeObject
     (
         IOstream::ASCII, IOstream::currentVersion, IOstream::UNCOMPRESSED, true

@@ -201,7 +201,9 @@ public:
         ) const;
 
         //- Write the state of dem, and the entries of extra, into
-        //  <timeName>/uniform/particleState
+        //  <timeName>/uniform/particleState (build extra at
+        //  IOstream::defaultPrecision(17) for exact values: entries keep
+        //  the precision they were added with)
         void writeState
         (
             const Time& runTime,
