@@ -29,8 +29,14 @@ double poseOverlap(const BodyPose& A, const BodyPose& B)
 {
     const double d = (B.position - A.position).norm();
     if (d >= A.shape->boundingRadius() + B.shape->boundingRadius()) return -1.0;
+    // A separating axis is a certificate of no overlap, but the descent may
+    // stop at a kink of a blocky shape with a positive value: both orders
+    // are tried, and either one finding a separating axis decides
     const ContactGeometry g = bodyBody(A, B);
-    return g.touching ? g.overlap : -1.0;
+    if (!g.touching) return g.overlap;
+    const ContactGeometry h = bodyBody(B, A);
+    if (!h.touching) return h.overlap;
+    return std::min(g.overlap, h.overlap);
 }
 
 //- Depth of a placed shape beyond a plane (<= 0: inside)

@@ -1,0 +1,238 @@
+"""Benchmark of libsuperDEM through superDEMFoam (a script, not a test).
+
+Measures particle-steps per second for
+  1. the packed Vollmari sphere bed and cylinder bed (the settled states of
+     tutorials/vollmariPacking/{spheres,cylinders}; the tutorial is run
+     first if it has no state), restarted for a fixed number of steps;
+  2. the same sphere bed in LIGGGHTS 3.8.0 (Debian package liggghts, Hertz
+     with tangential history, same materials, walls and time step), side by
+     side with the ratio;
+  3. cost growth with N: cubic lattices of touching 7.2 mm spheres under
+     gravity, N = 1e3, 1e4, 1e5.
+libsuperDEM is serial, so every number is one thread.
+
+Usage (from the repository, after ./Allwmake):
+    . etc/bashrc
+    $SUPERIBMFOAM_VENV/bin/python validation/benchmark_dem.py [--quick]
+--quick: fewer steps and N up to 1e4. Runs go to validation/runs/benchmark_dem.
+"""
+
+import argparse
+import re
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "python"))
+from superibm import cases, packing  # noqa: E402
+
+RUNS = REPO / "validation" / "runs" / "benchmark_dem"
+TUTORIALS = REPO / "tutorials" / "vollmariPacking"
+
+
+def run_logged(case, cmd, log):
+    t0 = time.time()
+    cases.run(case, *cmd, log=log)
+    return time.time() - t0, (case / log).read_text()
+
+
+def settled_case(name):
+    """A copy of the settled tutorial case (runs the tutorial if needed)."""
+    tut = TUTORIALS / name
+    try:
+        packing.latest_time(tut)
+    except FileNotFoundError:
+        print(f"  running tutorials/vollmariPacking/{name} first (settling) ...", flush=True)
+        subprocess.run(["bash", str(tut / "Allrun")], check=True)
+    return tut
+
+
+def restart_benchmark(name, steps):
+    """Particle-steps/s of superDEMFoam continuing the settled bed."""
+    src = settled_case(name)
+    t0 = packing.latest_time(src)
+    dest = RUNS / name
+    shutil.rmtree(dest, ignore_errors=True)
+    dest.mkdir(parents=True)
+    for sub in ("system", "constant", t0):
+        shutil.copytree(src / sub, dest / sub)
+    cd = dest / "system/controlDict"
+    for key, value in (("settledKineticEnergy", 0), ("vtkSegments", 0),
+                       ("writeControl", "timeStep"), ("writeInterval", steps),
+                       ("progressInterval", max(1, steps // 4)), ("startFrom", "latestTime")):
+        cases.set_entry(cd, key, value)
+    # endTime: t0 + steps deltaT (deltaT from the log of the settling run)
+    dt = float(re.search(r"deltaT auto: (\S+) s", (src / "log.superDEMFoam").read_text()).group(1))
+    cases.set_entry(cd, "deltaT", dt)
+    cases.set_entry(cd, "endTime", float(t0) + (steps + 0.5) * dt)
+    _, log = run_logged(dest, ["superDEMFoam"], "log.superDEMFoam")
+    m = re.search(r"superDEMFoam: (\d+) steps of (\S+) s, (\d+) particles, (\S+) s CPU: (\S+) "
+                  r"particle-steps/s", log)
+    last = [l for l in log.splitlines() if l.startswith("Time =")][-1]
+    contacts = re.search(r"contacts = (\d+) \+ (\d+)", last)
+    return {"steps": int(m.group(1)), "dt": float(m.group(2)), "n": int(m.group(3)),
+            "cpu": float(m.group(4)), "rate": float(m.group(5)),
+            "contacts": int(contacts.group(1)), "wall_contacts": int(contacts.group(2)),
+            "case": dest, "time": t0}
+
+
+LIGGGHTS_INPUT = """# The settled Vollmari sphere bed of superDEMFoam, continued for {steps} steps
+atom_style      granular
+atom_modify     map array
+boundary        f f f
+newton          off
+communicate     single vel yes
+units           si
+read_data       bed.data
+neighbor        {skin} bin
+neigh_modify    delay 0
+fix m1 all property/global youngsModulus peratomtype 1e7 1e7
+fix m2 all property/global poissonsRatio peratomtype 0.3 0.3
+fix m3 all property/global coefficientRestitution peratomtypepair 2 0.5 0.5 0.5 0.5
+fix m4 all property/global coefficientFriction peratomtypepair 2 0.4 0.3 0.3 0.3
+pair_style      gran model hertz tangential history
+pair_coeff      * *
+timestep        {dt}
+fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
+fix wx0 all wall/gran model hertz tangential history primitive type 2 xplane 0.0
+fix wx1 all wall/gran model hertz tangential history primitive type 2 xplane {lx}
+fix wy0 all wall/gran model hertz tangential history primitive type 2 yplane 0.0
+fix wy1 all wall/gran model hertz tangential history primitive type 2 yplane {ly}
+fix wz0 all wall/gran model hertz tangential history primitive type 2 zplane 0.0
+fix wz1 all wall/gran model hertz tangential history primitive type 2 zplane {lz}
+fix integr all nve/sphere
+thermo          {thermo}
+thermo_style    custom step atoms ke
+run             {steps}
+"""
+
+
+def liggghts_benchmark(sph, steps):
+    """The same settled sphere bed in LIGGGHTS: particle-steps/s."""
+    exe = shutil.which("liggghts")
+    if exe is None:
+        return None
+    state = packing.read_state(sph["case"], sph["time"])
+    x, v = state["position"], state["velocity"]
+    dest = RUNS / "liggghts_spheres"
+    shutil.rmtree(dest, ignore_errors=True)
+    dest.mkdir(parents=True)
+    lx, ly, lz = 0.11, 0.11, 0.41
+    lines = ["LIGGGHTS data file: settled superDEMFoam sphere bed", "",
+             f"{len(x)} atoms", "2 atom types", "",
+             f"0 {lx} xlo xhi", f"0 {ly} ylo yhi", f"0 {lz} zlo zhi", "", "Atoms", ""]
+    lines += [f"{i + 1} 1 0.0072 772.5 {p[0]!r} {p[1]!r} {p[2]!r}" for i, p in enumerate(x)]
+    lines += ["", "Velocities", ""]
+    lines += [f"{i + 1} {u[0]!r} {u[1]!r} {u[2]!r} 0 0 0" for i, u in enumerate(v)]
+    (dest / "bed.data").write_text("\n".join(lines) + "\n")
+    (dest / "in.bed").write_text(LIGGGHTS_INPUT.format(
+        steps=steps, dt=sph["dt"], skin=0.0007, lx=lx, ly=ly, lz=lz,
+        thermo=max(1, steps // 4)))
+    t0 = time.time()
+    res = subprocess.run([exe, "-in", "in.bed", "-log", "log.liggghts"], cwd=dest,
+                         capture_output=True, text=True)
+    wall = time.time() - t0
+    log = (dest / "log.liggghts").read_text() if (dest / "log.liggghts").exists() else res.stdout
+    m = re.search(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", log)
+    if res.returncode != 0 or m is None:
+        print(res.stdout[-2000:], res.stderr[-2000:])
+        raise RuntimeError("LIGGGHTS run failed")
+    loop, nsteps, natoms = float(m.group(1)), int(m.group(3)), int(m.group(4))
+    return {"rate": nsteps * natoms / loop, "loop": loop, "wall": wall, "n": natoms,
+            "lost": len(x) - natoms}
+
+
+LATTICE = """FoamFile {{ version 2.0; format ascii; class dictionary; object particleProperties; }}
+gravity (0 0 -9.81);
+materials {{ bead {{ density 772.5; }} wall {{ density 1190; }} }}
+interactions
+{{
+    beads    {{ materials (bead bead); restitution 0.5; friction 0.4; }}
+    beadWall {{ materials (bead wall); restitution 0.5; friction 0.3; }}
+    walls    {{ materials (wall wall); restitution 0.5; friction 0.3; }}
+}}
+walls {{ bed {{ type box; min (0 0 0); max ({L} {L} {H}); material wall; }} }}
+insertion
+{{
+    beads
+    {{
+        method lattice; min (0 0 0); max ({L} {L} {H}); number {n}; spacing 1.0001;
+        particle {{ shape sphere; diameter 0.0072; material bead; motion free; }}
+    }}
+}}
+"""
+
+CONTROL = """FoamFile {{ version 2.0; format ascii; class dictionary; object controlDict; }}
+application superDEMFoam; startFrom startTime; startTime 0; stopAt endTime;
+endTime {end}; deltaT {dt}; writeControl timeStep; writeInterval 100000000;
+writeFormat ascii; writePrecision 8; timePrecision 8; progressInterval {prog};
+vtkSegments 0;
+"""
+
+
+def growth_benchmark(k, steps, dt=7.37e-6):
+    """k^3 touching spheres on a cubic lattice under gravity."""
+    n = k**3
+    L = k * 0.0072 * 1.0001 + 1e-6
+    dest = RUNS / f"lattice_{n}"
+    shutil.rmtree(dest, ignore_errors=True)
+    (dest / "system").mkdir(parents=True)
+    (dest / "constant").mkdir()
+    (dest / "constant/particleProperties").write_text(LATTICE.format(L=L, H=L * 1.5, n=n))
+    (dest / "system/controlDict").write_text(CONTROL.format(end=(steps + 0.5) * dt, dt=dt,
+                                                            prog=max(1, steps // 2)))
+    wall, log = run_logged(dest, ["superDEMFoam"], "log.superDEMFoam")
+    m = re.search(r"(\d+) steps of \S+ s, (\d+) particles, (\S+) s CPU: (\S+) particle-steps/s",
+                  log)
+    last = [l for l in log.splitlines() if l.startswith("Time =")][-1]
+    contacts = int(re.search(r"contacts = (\d+)", last).group(1))
+    return {"n": int(m.group(2)), "steps": int(m.group(1)), "cpu": float(m.group(3)),
+            "rate": float(m.group(4)), "contacts": contacts, "wall": wall}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="fewer steps, N <= 1e4")
+    args = ap.parse_args()
+    RUNS.mkdir(parents=True, exist_ok=True)
+    s_steps, c_steps = (500, 200) if args.quick else (2000, 500)
+
+    print("== packed beds (superDEMFoam restarted from the settled state, 1 thread)")
+    sph = restart_benchmark("spheres", s_steps)
+    print(f"  spheres   N = {sph['n']:5d}  {sph['steps']} steps  {sph['cpu']:.2f} s CPU  "
+          f"{sph['rate']:.3g} particle-steps/s  ({sph['contacts']} + {sph['wall_contacts']} "
+          f"wall contacts)", flush=True)
+    cyl = restart_benchmark("cylinders", c_steps)
+    print(f"  cylinders N = {cyl['n']:5d}  {cyl['steps']} steps  {cyl['cpu']:.2f} s CPU  "
+          f"{cyl['rate']:.3g} particle-steps/s  ({cyl['contacts']} + {cyl['wall_contacts']} "
+          f"wall contacts)", flush=True)
+    print("  2 threads: not applicable, libsuperDEM has no threading")
+
+    print("== LIGGGHTS 3.8.0, the same settled sphere bed (1 process)")
+    lig = liggghts_benchmark(sph, s_steps)
+    if lig is None:
+        print("  liggghts not found (apt-get install liggghts)")
+    else:
+        print(f"  LIGGGHTS  N = {lig['n']:5d}  {s_steps} steps  loop {lig['loop']:.2f} s  "
+              f"{lig['rate']:.3g} particle-steps/s  (atoms lost: {lig['lost']})")
+        print(f"  ratio superDEM/LIGGGHTS  spheres {sph['rate'] / lig['rate']:.2f}   "
+              f"cylinders {cyl['rate'] / lig['rate']:.2f}   "
+              "(target: spheres >= 1, cylinders >= 0.2)")
+
+    print("== growth: cubic lattices of touching spheres under gravity")
+    ks = (10, 22) if args.quick else (10, 22, 46)
+    base = None
+    for k in ks:
+        g = growth_benchmark(k, 200 if k < 40 else 100)
+        base = base or g["cpu"] / (g["n"] * g["steps"])
+        rel = g["cpu"] / (g["n"] * g["steps"]) / base
+        print(f"  N = {g['n']:6d}  {g['steps']} steps  {g['cpu']:.2f} s CPU  "
+              f"{g['rate']:.3g} particle-steps/s  cost per particle-step x{rel:.2f}  "
+              f"({g['contacts']} contacts)", flush=True)
+
+
+if __name__ == "__main__":
+    main()
