@@ -32,6 +32,7 @@ Usage
     progressInterval    2000;   // steps between log lines (default 1000)
     settledKineticEnergy 1e-6;  // [J/kg] stop (and write) once the kinetic
     settledAfter        0.2;    // energy per mass is below, after this time
+                                // (checked every 50 steps)
     vtkSegments         16;     // surface resolution, 0: no VTK (default 16)
     \endverbatim
 
@@ -91,17 +92,19 @@ int main(int argc, char *argv[])
         ++runTime;
         dem.advance(dt, 1);
 
-        const scalar ekin = dem.system().kineticEnergy();
-        const bool settled =
-            settledEnergy > 0 && runTime.value() >= settledAfter
-         && ekin <= settledEnergy*freeMass;
+        // Kinetic energy (an O(N) sum) every 50 steps, for the settle test
+        // and the progress line
+        const label done = runTime.timeIndex() - firstIndex;
+        const bool report = done % progressInterval == 0 || runTime.writeTime();
+        const bool check = settledEnergy > 0 && runTime.value() >= settledAfter && done % 50 == 0;
+        const scalar ekin = (report || check) ? dem.system().kineticEnergy() : 0;
+        const bool settled = check && ekin <= settledEnergy*freeMass;
         if (settled)
         {
             runTime.writeAndEnd();
         }
 
-        const label done = runTime.timeIndex() - firstIndex;
-        if (done % progressInterval == 0 || runTime.writeTime())
+        if (report || settled)
         {
             const superDEM::SolverStatistics& s = dem.statistics();
             Info<< "Time = " << runTime.timeName() << "  step " << runTime.timeIndex()

@@ -88,25 +88,29 @@ ContactForce HertzMindlin::force
     const double un = uRel.dot(n);
     const Eigen::Vector3d ut = uRel - un*n;
 
-    double Fn = hertzForce(prm.youngsModulus, rEff, delta) - etaN*un;
+    // Elastic part 4/3 E* sqrt(R*) delta^1.5 = (2/3) S_n delta (= hertzForce)
+    double Fn = (2.0/3.0)*Sn*delta - etaN*un;
     if (prm.limitAttraction && Fn < 0.0) Fn = 0.0;
 
     // Keep the spring in the current tangent plane, preserving its length
-    const double len0 = xi.norm();
-    xi -= xi.dot(n)*n;
-    const double len1 = xi.norm();
-    if (len1 > 0.0) xi *= len0/len1;
+    const double len0Sqr = xi.squaredNorm();
+    if (len0Sqr > 0.0)
+    {
+        xi -= xi.dot(n)*n;
+        const double len1Sqr = xi.squaredNorm();
+        if (len1Sqr > 0.0) xi *= std::sqrt(len0Sqr/len1Sqr);
+    }
     xi += dt*ut;
 
     Eigen::Vector3d Ft = -St*xi - etaT*ut;
     // Coulomb cap on the repulsive part only: an attractive (damping-
     // dominated) normal force at the end of a contact carries no friction
     const double cap = prm.friction*std::max(Fn, 0.0);
-    const double ftMag = Ft.norm();
+    const double ftSqr = Ft.squaredNorm();
     out.sliding = false;
-    if (ftMag > cap)
+    if (ftSqr > cap*cap)
     {
-        Ft *= (ftMag > 0.0 ? cap/ftMag : 0.0);
+        Ft *= cap/std::sqrt(ftSqr);
         xi = (St > 0.0) ? Eigen::Vector3d(-(Ft + etaT*ut)/St) : Eigen::Vector3d::Zero();
         out.sliding = true;
     }

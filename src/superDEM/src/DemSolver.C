@@ -36,7 +36,10 @@ DemSolver::DemSolver()
     limitAttraction_(false),
     stats_(),
     forcesValid_(false),
-    time_(0.0)
+    time_(0.0),
+    evaluation_(0),
+    skin_(0.0),
+    lawCacheMaterials_(0)
 {}
 
 
@@ -166,14 +169,11 @@ void DemSolver::applyContact
 )
 {
     ParticleState& p = system_.particles();
-    const MaterialTable& mt = system_.materials();
 
     const int matI = p.material[i];
     const int matJ = (j >= 0) ? p.material[j] : system_.walls()[wall].material;
-    const HertzMindlinParameters prm = HertzMindlin::parameters
-    (
-        mt.material(matI), mt.material(matJ), mt.pair(matI, matJ), limitAttraction_
-    );
+    const HertzMindlinParameters& prm = lawCache_[matI*lawCacheMaterials_ + matJ];
+    if (std::isnan(prm.youngsModulus)) system_.materials().pair(matI, matJ);  // throws
 
     const Eigen::Vector3d rI = g.point - p.position[i];
     const Eigen::Vector3d vI = p.velocity[i] + p.omega[i].cross(rI);
@@ -191,9 +191,9 @@ void DemSolver::applyContact
     if (!(mEff > 0.0)) return;   // two bodies of infinite mass
 
     ContactRecord& rec = history_[key];
-    if (!rec.touching) rec.xi.setZero();
+    if (!live(rec) || !rec.touching) rec.xi.setZero();
     rec.touching = true;
-    rec.visited = true;
+    rec.stamp = evaluation_;
     rec.normal = g.normal;
 
     // Law: body A = i, body B = j (or the wall); force returned acts on B
@@ -225,30 +225,77 @@ void DemSolver::applyContact
 }
 
 
+void DemSolver::updateLawCache()
+{
+    const MaterialTable& mt = system_.materials();
+    const std::size_t m = mt.size();
+    lawCache_.resize(m*m);
+    lawCacheMaterials_ = m;
+    for (std::size_t a = 0; a < m; ++a)
+    {
+        for (std::size_t b = 0; b < m; ++b)
+        {
+            const int ia = static_cast<int>(a), ib = static_cast<int>(b);
+            HertzMindlinParameters& prm = lawCache_[a*m + b];
+            try
+            {
+                prm = HertzMindlin::parameters
+                (
+                    mt.material(ia), mt.material(ib), mt.pair(ia, ib), limitAttraction_
+                );
+            }
+            catch (const std::out_of_range&)
+            {
+                // Pair never set: NaN marks it; used only if such a contact
+                // happens (applyContact throws then)
+                prm.youngsModulus = std::numeric_limits<double>::quiet_NaN();
+            }
+        }
+    }
+}
+
+
 void DemSolver::computeForces(double dt)
 {
     ParticleState& p = system_.particles();
     const std::size_t n = p.size();
     stats_ = SolverStatistics();
+    updateLawCache();
 
     for (std::size_t i = 0; i < n; ++i)
     {
         p.force[i].setZero();
         p.torque[i].setZero();
     }
-    for (auto& kv : history_) kv.second.visited = false;
+    ++evaluation_;
 
     // ---- particle pairs
-    xCache_.assign(p.position.begin(), p.position.end());
     rCache_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) rCache_[i] = system_.particleShape(i).boundingRadius();
-    neighbours_.build(xCache_, rCache_, 0.0);
+    double rMax = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        rCache_[i] = system_.particleShape(i).boundingRadius();
+        rMax = std::max(rMax, rCache_[i]);
+    }
+    bool rebuild = xBuild_.size() != n || !(skin_ > 0.0);
+    for (std::size_t i = 0; i < n && !rebuild; ++i)
+    {
+        rebuild = (p.position[i] - xBuild_[i]).squaredNorm() > 0.25*skin_*skin_;
+    }
+    if (rebuild)
+    {
+        skin_ = 0.1*rMax;
+        xBuild_.assign(p.position.begin(), p.position.end());
+        neighbours_.build(xBuild_, rCache_, skin_);
+    }
     broad_.beginStep();
 
     for (const NeighbourSearch::Pair& pr : neighbours_.pairs())
     {
         const std::size_t i = pr.first, j = pr.second;
         if (p.mode[i] != MotionMode::Free && p.mode[j] != MotionMode::Free) continue;
+        const double rij = rCache_[i] + rCache_[j];
+        if ((p.position[j] - p.position[i]).squaredNorm() > rij*rij) continue;
         ++stats_.candidatePairs;
         const Superquadric& si = system_.particleShape(i);
         const Superquadric& sj = system_.particleShape(j);
@@ -266,8 +313,8 @@ void DemSolver::computeForces(double dt)
                 ++stats_.obbRejected;
                 continue;
             }
-            auto it = history_.find(key);
-            const Eigen::Vector3d* warm = (it != history_.end()) ? &it->second.normal : nullptr;
+            const ContactRecord* found = history_.find(key);
+            const Eigen::Vector3d* warm = (found && live(*found)) ? &found->normal : nullptr;
             const BodyPose A(si, p.position[i], system_.rotation(i));
             const BodyPose B(sj, p.position[j], system_.rotation(j));
             g = bodyBody(A, B, warm, narrow_);
@@ -279,7 +326,7 @@ void DemSolver::computeForces(double dt)
                 rec.normal = g.normal;
                 rec.xi.setZero();
                 rec.touching = false;
-                rec.visited = true;
+                rec.stamp = evaluation_;
             }
         }
         if (!g.touching) continue;
@@ -301,10 +348,9 @@ void DemSolver::computeForces(double dt)
         for (std::size_t w = 0; w < walls.size(); ++w)
         {
             if (walls[w].signedDistance(p.position[i]) >= si.boundingRadius()) continue;
-            const ContactGeometry g = bodyPlane
-            (
-                BodyPose(si, p.position[i], system_.rotation(i)), walls[w], narrow_
-            );
+            const ContactGeometry g = si.isSphere()
+              ? spherePlane(p.position[i], si.a(), walls[w])
+              : bodyPlane(BodyPose(si, p.position[i], system_.rotation(i)), walls[w], narrow_);
             if (!g.touching) continue;
             ++stats_.wallContacts;
             stats_.maxRelativeOverlap =
@@ -314,10 +360,9 @@ void DemSolver::computeForces(double dt)
     }
 
     // ---- forget pairs not seen in this evaluation
-    for (auto it = history_.begin(); it != history_.end();)
+    if (evaluation_ % 32 == 0)
     {
-        if (!it->second.visited) it = history_.erase(it);
-        else ++it;
+        history_.purge(evaluation_);
     }
     forcesValid_ = true;
 }
@@ -355,20 +400,118 @@ void DemSolver::advance(double dt, int nSubSteps)
 }
 
 
+std::size_t DemSolver::ContactTable::slot(std::uint64_t key) const
+{
+    // Eight home slots per first particle: the records of particle i lie
+    // together and the force loop (pairs in increasing i) walks through
+    // memory in order instead of missing the cache on every contact
+    const std::uint64_t mask = (std::uint64_t(1) << bits_) - 1;
+    return static_cast<std::size_t>((((key >> 32) << 3) + (key & 7)) & mask);
+}
+
+
+void DemSolver::ContactTable::rehash(int bits)
+{
+    std::vector<std::uint64_t> keys;
+    std::vector<ContactRecord> recs;
+    keys.swap(keys_);
+    recs.swap(recs_);
+    bits_ = bits;
+    keys_.assign(std::size_t(1) << bits, emptyKey());
+    recs_.resize(std::size_t(1) << bits);
+    count_ = 0;
+    for (std::size_t k = 0; k < keys.size(); ++k)
+    {
+        if (keys[k] != emptyKey()) (*this)[keys[k]] = recs[k];
+    }
+}
+
+
+DemSolver::ContactRecord& DemSolver::ContactTable::operator[](std::uint64_t key)
+{
+    if (4*(count_ + 1) > keys_.size()) rehash(std::max(10, bits_ + 1));
+    const std::size_t mask = keys_.size() - 1;
+    for (std::size_t s = slot(key);; s = (s + 1) & mask)
+    {
+        if (keys_[s] == key) return recs_[s];
+        if (keys_[s] == emptyKey())
+        {
+            keys_[s] = key;
+            ContactRecord& r = recs_[s];
+            r.xi.setZero();
+            r.normal.setZero();
+            r.touching = false;
+            r.stamp = 0;
+            ++count_;
+            return r;
+        }
+    }
+}
+
+
+DemSolver::ContactRecord* DemSolver::ContactTable::find(std::uint64_t key)
+{
+    if (keys_.empty()) return nullptr;
+    const std::size_t mask = keys_.size() - 1;
+    for (std::size_t s = slot(key);; s = (s + 1) & mask)
+    {
+        if (keys_[s] == key) return &recs_[s];
+        if (keys_[s] == emptyKey()) return nullptr;
+    }
+}
+
+
+void DemSolver::ContactTable::purge(std::uint64_t stamp)
+{
+    std::vector<std::uint64_t> keys;
+    std::vector<ContactRecord> recs;
+    keys.swap(keys_);
+    recs.swap(recs_);
+    keys_.assign(keys.size(), emptyKey());
+    recs_.resize(keys.size());
+    count_ = 0;
+    for (std::size_t k = 0; k < keys.size(); ++k)
+    {
+        if (keys[k] != emptyKey() && recs[k].stamp == stamp) (*this)[keys[k]] = recs[k];
+    }
+}
+
+
+void DemSolver::ContactTable::clear()
+{
+    keys_.assign(keys_.size(), emptyKey());
+    count_ = 0;
+}
+
+
+std::size_t DemSolver::historySize() const
+{
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < history_.capacity(); ++k)
+    {
+        n += history_.used(k) && history_.record(k).stamp == evaluation_;
+    }
+    return n;
+}
+
+
 std::vector<ContactHistoryEntry> DemSolver::contactHistory() const
 {
     std::vector<ContactHistoryEntry> out;
     out.reserve(history_.size());
-    for (const auto& kv : history_)
+    for (std::size_t k = 0; k < history_.capacity(); ++k)
     {
+        if (!history_.used(k)) continue;
+        const ContactRecord& rec = history_.record(k);
+        if (rec.stamp != evaluation_) continue;   // not seen last time
         ContactHistoryEntry e;
-        e.first = static_cast<std::size_t>(kv.first >> 32);
-        const std::uint64_t low = kv.first & 0xffffffffull;
+        e.first = static_cast<std::size_t>(history_.key(k) >> 32);
+        const std::uint64_t low = history_.key(k) & 0xffffffffull;
         e.wall = (low & 0x80000000ull) != 0;
         e.second = static_cast<std::size_t>(e.wall ? (low & 0x7fffffffull) : low);
-        e.touching = kv.second.touching;
-        e.spring = kv.second.xi;
-        e.normal = kv.second.normal;
+        e.touching = rec.touching;
+        e.spring = rec.xi;
+        e.normal = rec.normal;
         out.push_back(e);
     }
     std::sort
@@ -403,7 +546,7 @@ void DemSolver::restoreContacts(const std::vector<ContactHistoryEntry>& history)
         rec.xi = e.spring;
         rec.normal = e.normal;
         rec.touching = e.touching;
-        rec.visited = true;
+        rec.stamp = evaluation_;
         history_[e.wall ? wallKey(e.first, e.second) : pairKey(e.first, e.second)] = rec;
     }
     forcesValid_ = true;

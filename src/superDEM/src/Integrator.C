@@ -43,6 +43,13 @@ void Integrator::kick
     }
     p.velocity[i] += (h/p.mass[i])*F;
 
+    const Eigen::Vector3d& I = p.inertia[i];
+    if (I(0) == I(1) && I(1) == I(2))
+    {
+        // Isotropic (spheres): the same in every frame
+        p.omega[i] += (h/I(0))*T;
+        return;
+    }
     // Angular momentum kick in the body frame: I dw_b = h R^T T
     const Eigen::Matrix3d R = rotationMatrix(p.orientation[i]);
     Eigen::Vector3d wb = R.transpose()*p.omega[i];
@@ -59,6 +66,12 @@ int Integrator::freeRotation
     double dt
 )
 {
+    if (I(0) == I(1) && I(1) == I(2))
+    {
+        // Isotropic: omega is constant, the body turns about it
+        q = (rotationQuaternion(dt*omegaWorld)*q).normalized();
+        return 0;
+    }
     const Eigen::Matrix3d R = rotationMatrix(q);
     const Eigen::Vector3d pi0 = I.cwiseProduct(R.transpose()*omegaWorld);
     const double scale = pi0.norm();

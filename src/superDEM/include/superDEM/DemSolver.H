@@ -184,7 +184,7 @@ public:
         const SolverStatistics& statistics() const { return stats_; }
 
         //- Number of pair/wall records in the contact history
-        std::size_t historySize() const { return history_.size(); }
+        std::size_t historySize() const;
 
 
     // Restart
@@ -210,8 +210,59 @@ private:
         Eigen::Vector3d xi;
         Eigen::Vector3d normal;
         bool touching;
-        bool visited;
+        //- Force evaluation that last visited the record; a record not
+        //  visited by the previous evaluation is dead (as if erased; dead
+        //  records are removed every 32 evaluations)
+        std::uint64_t stamp;
     };
+
+    //- Contact records by key: open addressing with linear probing in
+    //  flat arrays (no node allocation, few cache misses); records leave
+    //  only through purge(), which rebuilds the table
+    class ContactTable
+    {
+    public:
+
+        ContactTable() : bits_(0), count_(0) {}
+
+        //- The record of key, inserted zero-initialised if absent (the
+        //  reference is valid until the next insertion)
+        ContactRecord& operator[](std::uint64_t key);
+
+        //- The record of key, or nullptr
+        ContactRecord* find(std::uint64_t key);
+
+        //- Keep only the records with the given stamp
+        void purge(std::uint64_t stamp);
+
+        void clear();
+
+        std::size_t size() const { return count_; }
+        std::size_t capacity() const { return keys_.size(); }
+        bool used(std::size_t s) const { return keys_[s] != emptyKey(); }
+        std::uint64_t key(std::size_t s) const { return keys_[s]; }
+        const ContactRecord& record(std::size_t s) const { return recs_[s]; }
+
+    private:
+
+        static std::uint64_t emptyKey() { return ~static_cast<std::uint64_t>(0); }
+        std::size_t slot(std::uint64_t key) const;
+        void rehash(int bits);
+
+        int bits_;
+        std::size_t count_;
+        std::vector<std::uint64_t> keys_;
+        std::vector<ContactRecord> recs_;
+    };
+
+    //- True if rec was visited by this or the previous evaluation
+    bool live(const ContactRecord& rec) const
+    {
+        return rec.stamp + 1 >= evaluation_;
+    }
+
+    //- Number of force evaluations so far
+    std::uint64_t evaluation_;
 
     static std::uint64_t pairKey(std::size_t i, std::size_t j);
     static std::uint64_t wallKey(std::size_t i, std::size_t w);
@@ -236,12 +287,27 @@ private:
     NarrowPhaseSettings narrow_;
     NeighbourSearch neighbours_;
     BroadPhase broad_;
-    std::unordered_map<std::uint64_t, ContactRecord> history_;
+    ContactTable history_;
     SolverStatistics stats_;
     bool forcesValid_;
     double time_;
     std::vector<Eigen::Vector3d> xCache_;
     std::vector<double> rCache_;
+
+    //- Verlet list: positions at the last neighbour build and its skin;
+    //  the list is rebuilt once a particle has moved skin/2 (pairs are
+    //  still filtered by the exact bounding-sphere test, so the result is
+    //  the same as a rebuild every step)
+    std::vector<Eigen::Vector3d> xBuild_;
+    double skin_;
+
+    //- Law parameters per material pair (n x n), refreshed every
+    //  computeForces() (materials may be edited between calls)
+    std::vector<HertzMindlinParameters> lawCache_;
+    std::size_t lawCacheMaterials_;
+
+    //- Refresh lawCache_
+    void updateLawCache();
 };
 
 } // End namespace superDEM
