@@ -7,14 +7,14 @@ Measures particle-steps per second for
   2. the same sphere bed in LIGGGHTS 3.8.0 (Debian package liggghts, Hertz
      with tangential history, same materials, walls and time step), side by
      side with the ratio;
-  3. cost growth with N: cubic lattices of touching 7.2 mm spheres under
-     gravity, N = 1e3, 1e4, 1e5.
+  3. cost growth with N: the settled sphere bed cut to a quarter (~900) and
+     tiled side by side 1x1, 3x3 and 5x5 (3544 ... 88600 spheres).
 libsuperDEM is serial, so every number is one thread.
 
 Usage (from the repository, after ./Allwmake):
     . etc/bashrc
     $SUPERIBMFOAM_VENV/bin/python validation/benchmark_dem.py [--quick]
---quick: fewer steps and N up to 1e4. Runs go to validation/runs/benchmark_dem.
+--quick: fewer steps and N up to 3x3 tiles. Runs go to validation/runs/benchmark_dem.
 """
 
 import argparse
@@ -145,8 +145,9 @@ def liggghts_benchmark(sph, steps):
             "lost": len(x) - natoms}
 
 
-LATTICE = """FoamFile {{ version 2.0; format ascii; class dictionary; object particleProperties; }}
+BED = """FoamFile {{ version 2.0; format ascii; class dictionary; object particleProperties; }}
 gravity (0 0 -9.81);
+maxInitialOverlap 0.05;     // a settled bed: Hertz overlaps of ~1e-3 r
 materials {{ bead {{ density 772.5; }} wall {{ density 1190; }} }}
 interactions
 {{
@@ -154,14 +155,10 @@ interactions
     beadWall {{ materials (bead wall); restitution 0.5; friction 0.3; }}
     walls    {{ materials (wall wall); restitution 0.5; friction 0.3; }}
 }}
-walls {{ bed {{ type box; min (0 0 0); max ({L} {L} {H}); material wall; }} }}
-insertion
+walls {{ bed {{ type box; min (0 0 0); max ({L} {L} 0.41); material wall; }} }}
+particles
 {{
-    beads
-    {{
-        method lattice; min (0 0 0); max ({L} {L} {H}); number {n}; spacing 1.0001;
-        particle {{ shape sphere; diameter 0.0072; material bead; motion free; }}
-    }}
+{particles}
 }}
 """
 
@@ -173,15 +170,35 @@ vtkSegments 0;
 """
 
 
-def growth_benchmark(k, steps, dt=7.37e-6):
-    """k^3 touching spheres on a cubic lattice under gravity."""
-    n = k**3
-    L = k * 0.0072 * 1.0001 + 1e-6
-    dest = RUNS / f"lattice_{n}"
+def growth_benchmark(sph, tiles, steps):
+    """The settled sphere bed tiled tiles x tiles side by side (tiles < 1:
+    the part of one bed with x, y < tiles x 0.11), as named particles."""
+    state = packing.read_state(sph["case"], sph["time"])
+    x0, v0 = state["position"], state["velocity"]
+    r, side = 0.0036, 0.11
+    xs, vs = [], []
+    if tiles < 1:
+        L = tiles * side
+        keep = (x0[:, 0] + r < L) & (x0[:, 1] + r < L)
+        xs, vs = [x0[keep]], [v0[keep]]
+    else:
+        L = tiles * side
+        for i in range(tiles):
+            for j in range(tiles):
+                xs.append(x0 + [i * side, j * side, 0])
+                vs.append(v0)
+    import numpy as np
+    x, v = np.concatenate(xs), np.concatenate(vs)
+    body = "\n".join(
+        f"p{k} {{ shape sphere; diameter 0.0072; material bead; motion free; "
+        f"position ({p[0]!r} {p[1]!r} {p[2]!r}); velocity ({u[0]!r} {u[1]!r} {u[2]!r}); }}"
+        for k, (p, u) in enumerate(zip(x, v)))
+    dest = RUNS / f"tiled_{len(x)}"
     shutil.rmtree(dest, ignore_errors=True)
     (dest / "system").mkdir(parents=True)
     (dest / "constant").mkdir()
-    (dest / "constant/particleProperties").write_text(LATTICE.format(L=L, H=L * 1.5, n=n))
+    (dest / "constant/particleProperties").write_text(BED.format(L=L, particles=body))
+    dt = sph["dt"]
     (dest / "system/controlDict").write_text(CONTROL.format(end=(steps + 0.5) * dt, dt=dt,
                                                             prog=max(1, steps // 2)))
     wall, log = run_logged(dest, ["superDEMFoam"], "log.superDEMFoam")
@@ -200,19 +217,23 @@ def main():
     RUNS.mkdir(parents=True, exist_ok=True)
     s_steps, c_steps = (500, 200) if args.quick else (2000, 500)
 
-    print("== packed beds (superDEMFoam restarted from the settled state, 1 thread)")
-    sph = restart_benchmark("spheres", s_steps)
+    print("== packed beds (superDEMFoam restarted from the settled state, 1 thread, best of 3)")
+    # The machine is shared: every timing is the best of three runs
+    best = lambda runs: max(runs, key=lambda r: r["rate"])
+    sph = best([restart_benchmark("spheres", s_steps) for _ in range(3)])
     print(f"  spheres   N = {sph['n']:5d}  {sph['steps']} steps  {sph['cpu']:.2f} s CPU  "
           f"{sph['rate']:.3g} particle-steps/s  ({sph['contacts']} + {sph['wall_contacts']} "
           f"wall contacts)", flush=True)
-    cyl = restart_benchmark("cylinders", c_steps)
+    cyl = best([restart_benchmark("cylinders", c_steps) for _ in range(3)])
     print(f"  cylinders N = {cyl['n']:5d}  {cyl['steps']} steps  {cyl['cpu']:.2f} s CPU  "
           f"{cyl['rate']:.3g} particle-steps/s  ({cyl['contacts']} + {cyl['wall_contacts']} "
           f"wall contacts)", flush=True)
     print("  2 threads: not applicable, libsuperDEM has no threading")
 
-    print("== LIGGGHTS 3.8.0, the same settled sphere bed (1 process)")
+    print("== LIGGGHTS 3.8.0, the same settled sphere bed (1 process, best of 3)")
     lig = liggghts_benchmark(sph, s_steps)
+    if lig is not None:
+        lig = best([lig] + [liggghts_benchmark(sph, s_steps) for _ in range(2)])
     if lig is None:
         print("  liggghts not found (apt-get install liggghts)")
     else:
@@ -222,16 +243,19 @@ def main():
               f"cylinders {cyl['rate'] / lig['rate']:.2f}   "
               "(target: spheres >= 1, cylinders >= 0.2)")
 
-    print("== growth: cubic lattices of touching spheres under gravity")
-    ks = (10, 22) if args.quick else (10, 22, 46)
+    print("== growth: the settled sphere bed cut to a quarter, and tiled 1x1, 3x3, 5x5")
+    tiles = (0.5, 1, 3) if args.quick else (0.5, 1, 3, 5)
     base = None
-    for k in ks:
-        g = growth_benchmark(k, 200 if k < 40 else 100)
-        base = base or g["cpu"] / (g["n"] * g["steps"])
-        rel = g["cpu"] / (g["n"] * g["steps"]) / base
+    for t in tiles:
+        # at least 2e6 particle-steps, so the CPU clock (10 ms) resolves it
+        n_est = int(3544 * t * t)
+        g = growth_benchmark(sph, t, max(200, 2_000_000 // n_est))
+        per = g["cpu"] / (g["n"] * g["steps"])
+        base = base or per
         print(f"  N = {g['n']:6d}  {g['steps']} steps  {g['cpu']:.2f} s CPU  "
-              f"{g['rate']:.3g} particle-steps/s  cost per particle-step x{rel:.2f}  "
-              f"({g['contacts']} contacts)", flush=True)
+              f"{g['rate']:.3g} particle-steps/s  cost per particle-step x{per / base:.2f}  "
+              f"({g['contacts']} contacts, {g['contacts'] / g['n']:.2f} per particle; "
+              f"run incl. set-up {g['wall']:.0f} s)", flush=True)
 
 
 if __name__ == "__main__":

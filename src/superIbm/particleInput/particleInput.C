@@ -608,7 +608,13 @@ void Foam::particleInput::checkOverlaps
     const superDEM::ParticleSystem& ps
 ) const
 {
-    const auto pairs = superDEM::overlappingPairs(ps);
+    const scalar tol = dict.getOrDefault<scalar>("maxInitialOverlap", 1e-6);
+    if (!(tol >= 0 && tol < 0.5))
+    {
+        FatalIOErrorInFunction(dict)
+            << "maxInitialOverlap " << tol << " outside [0, 0.5)" << exit(FatalIOError);
+    }
+    const auto pairs = superDEM::overlappingPairs(ps, tol);
     if (!pairs.empty())
     {
         FatalIOErrorInFunction(dict)
@@ -617,7 +623,7 @@ void Foam::particleInput::checkOverlaps
             << " by " << superDEM::particleOverlap(ps, pairs[0].first, pairs[0].second)
             << " m" << exit(FatalIOError);
     }
-    const auto walls = superDEM::wallPenetrations(ps);
+    const auto walls = superDEM::wallPenetrations(ps, tol);
     if (!walls.empty())
     {
         FatalIOErrorInFunction(dict)
@@ -646,7 +652,7 @@ Foam::particleInput::particleInput
     wordList allowed
     ({
         "FoamFile", "gravity", "materials", "interactions", "walls",
-        "particles", "insertion"
+        "particles", "insertion", "maxInitialOverlap"
     });
     allowed.append(callerKeywords);
     checkKeywords(dict, allowed);

@@ -29,6 +29,10 @@ Usage
     materials):
     \verbatim
     gravity         (0 0 -9.81);        // [m/s2]
+    maxInitialOverlap 1e-6;             // allowed initial overlap with a
+                                        // particle or wall, relative to the
+                                        // smaller min half-length (optional;
+                                        // ~1e-3 for a settled bed)
 
     materials
     {
