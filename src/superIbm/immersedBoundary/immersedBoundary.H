@@ -45,9 +45,11 @@ Description
     in <time>/uniform/particleState for exact restarts.
 
 Usage
-    constant/particleProperties:
+    constant/particleProperties (gravity, materials, interactions, walls,
+    particles and insertion are read by particleInput, see particleInput.H;
+    superDEMFoam reads the same file):
     \verbatim
-    rhoFluid        1.2;            // [kg/m3] kinematic p -> forces
+    rhoFluid        1.2;            // [kg/m3] kinematic p -> forces, buoyancy
     gravity         (0 0 0);        // [m/s2] (optional)
 
     coefficients                    // for C_D, C_L, C_T (optional)
