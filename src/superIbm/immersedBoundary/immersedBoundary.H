@@ -57,9 +57,11 @@ Description
     in <time>/uniform/particleState for exact restarts.
 
 Usage
-    constant/particleProperties:
+    constant/particleProperties (gravity, materials, interactions, walls,
+    particles and insertion are read by particleInput, see particleInput.H;
+    superDEMFoam reads the same file):
     \verbatim
-    rhoFluid        1.2;            // [kg/m3] kinematic p -> forces
+    rhoFluid        1.2;            // [kg/m3] kinematic p -> forces, buoyancy
     gravity         (0 0 0);        // [m/s2] (optional)
     virtualMass     2;              // C_v of the free-particle update (optional)
     maxParticleCo   0.5;            // cells a particle surface may move per
@@ -128,6 +130,7 @@ SourceFiles
 #include "PtrList.H"
 
 #include "particleCellMap.H"
+#include "particleInput.H"
 #include "superDEM/DemSolver.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -159,6 +162,9 @@ class immersedBoundary
         scalar Uref_;
         vector dragDir_;
         vector liftDir_;
+
+        //- The particle description shared with superDEMFoam
+        autoPtr<particleInput> input_;
 
         //- Particle names, in particle order
         wordList names_;
