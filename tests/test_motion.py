@@ -2,6 +2,7 @@
 free particles at several density ratios, a particle crossing a processor
 boundary."""
 
+import json
 import math
 import re
 
@@ -12,6 +13,7 @@ from superibm import cases
 from superibm.blockmesh import periodic_cube
 from superibm.particles import particle_series
 from superibm.summary import spin_torque
+from superibm.vtp import read_vtp
 
 CUBE = 2.03  # periodic cube side for a d = 1 sphere: phi = 0.0626
 
@@ -116,3 +118,23 @@ def test_moving_particle_limits_the_time_step(tmp_path):
     limit = 0.5 * (CUBE / 16) / 2.0
     assert dt.max() <= limit * (1 + 1e-4)  # times are written to 6 digits
     assert dt[-1] >= 0.99 * limit
+
+
+def test_particle_shapes_are_written_as_a_vtk_series(tmp_path):
+    """Every written time has a VTK frame of the particle surfaces; the
+    series file lists them; the surface moves with the particle."""
+    case = periodic_box_case(tmp_path, "vtk", "velocity (0.2 0 0); motion prescribed;",
+                             end=0.5)
+    cases.set_entry(case / "system/controlDict", "writeInterval", 0.25)
+    cases.run(case, "superIbmFoam")
+    series = json.loads((case / "VTK/particles.vtp.series").read_text())
+    frames = {f["time"]: f["name"] for f in series["files"]}
+    assert sorted(frames) == pytest.approx([0, 0.25, 0.5])
+    for time, name in frames.items():
+        vtp = read_vtp(case / "VTK" / name)
+        points = vtp["Points"]
+        # sphere of radius 0.5 about its centre (1.015 + 0.2 t, 1.015, 1.015)
+        centre = np.array([1.015 + 0.2 * time, 1.015, 1.015])
+        radius = np.linalg.norm(points - centre, axis=1)
+        assert radius == pytest.approx(0.5, rel=1e-5)
+        assert np.allclose(vtp["velocity"], [0.2, 0, 0], atol=1e-6)

@@ -277,16 +277,21 @@ void DemSolver::computeForces(double dt)
         rCache_[i] = system_.particleShape(i).boundingRadius();
         rMax = std::max(rMax, rCache_[i]);
     }
-    bool rebuild = xBuild_.size() != n || !(skin_ > 0.0);
-    for (std::size_t i = 0; i < n && !rebuild; ++i)
+    // A single particle has no pairs: no neighbour search at all
+    if (n > 1)
     {
-        rebuild = (p.position[i] - xBuild_[i]).squaredNorm() > 0.25*skin_*skin_;
-    }
-    if (rebuild)
-    {
-        skin_ = 0.1*rMax;
-        xBuild_.assign(p.position.begin(), p.position.end());
-        neighbours_.build(xBuild_, rCache_, skin_);
+        bool rebuild = xBuild_.size() != n || !(skin_ > 0.0);
+        for (std::size_t i = 0; i < n && !rebuild; ++i)
+        {
+            rebuild =
+                (p.position[i] - xBuild_[i]).squaredNorm() > 0.25*skin_*skin_;
+        }
+        if (rebuild)
+        {
+            skin_ = 0.1*rMax;
+            xBuild_.assign(p.position.begin(), p.position.end());
+            neighbours_.build(xBuild_, rCache_, skin_);
+        }
     }
     broad_.beginStep();
 

@@ -28,6 +28,13 @@ void Foam::immersedBoundary::readParticles()
     virtualMass_ = dict.getOrDefault<scalar>("virtualMass", virtualMass_);
     maxParticleCo_ = dict.getOrDefault<scalar>("maxParticleCo", maxParticleCo_);
     maxSubSteps_ = dict.getOrDefault<label>("maxSubSteps", maxSubSteps_);
+    vtkSegments_ = dict.getOrDefault<label>("vtkSegments", vtkSegments_);
+    if (vtkSegments_ != 0 && vtkSegments_ < 4)
+    {
+        FatalIOErrorInFunction(dict)
+            << "vtkSegments " << vtkSegments_ << ": 0 (no VTK) or >= 4"
+            << exit(FatalIOError);
+    }
     if (!(maxParticleCo_ > 0) || maxSubSteps_ < 1)
     {
         FatalIOErrorInFunction(dict)
@@ -84,7 +91,7 @@ void Foam::immersedBoundary::readParticles()
             {
                 "rhoFluid", "coefficients", "volumeFraction", "maxFractionGap",
                 "forcing", "steadyState", "virtualMass", "maxParticleCo",
-                "maxSubSteps"
+                "maxSubSteps", "vtkSegments"
             }
         )
     );
@@ -446,6 +453,28 @@ void Foam::immersedBoundary::openOutputs()
 }
 
 
+void Foam::immersedBoundary::writeShapes()
+{
+    if (vtkSegments_ == 0 || !Pstream::master())
+    {
+        return;
+    }
+    const Time& runTime = mesh_.time();
+    const fileName dir(runTime.globalPath()/"VTK");
+    if (!vtk_.valid())
+    {
+        mkDir(dir);
+        vtk_.reset(new superDEM::VtkWriter(vtkSegments_));
+        vtkSeries_.reset(new superDEM::VtkSeries(dir/"particles.vtp.series"));
+        vtkSeries_->read(runTime.value());
+    }
+    const word file("particles_" + runTime.timeName() + ".vtp");
+    vtk_->write(dem_.system(), dir/file);
+    vtkSeries_->add(runTime.value(), file);
+    vtkSeries_->write();
+}
+
+
 void Foam::immersedBoundary::writeOutputs() const
 {
     // Progress in the log: the first few particles' drag coefficient
@@ -550,6 +579,7 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     virtualMass_(2),
     maxParticleCo_(0.5),
     maxSubSteps_(1000),
+    vtkSegments_(16),
     anyMoving_(false),
     anyFree_(false),
     steadyTolerance_(0),
@@ -671,6 +701,7 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     Info<< endl;
 
     openOutputs();
+    writeShapes();
 }
 
 
@@ -827,6 +858,7 @@ void Foam::immersedBoundary::update(const volVectorField& U)
     if (mesh_.time().writeTime())
     {
         writeState();
+        writeShapes();
     }
 }
 

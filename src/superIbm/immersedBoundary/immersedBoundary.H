@@ -132,6 +132,7 @@ SourceFiles
 #include "particleCellMap.H"
 #include "particleInput.H"
 #include "superDEM/DemSolver.H"
+#include "superDEM/VtkWriter.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -239,6 +240,12 @@ class immersedBoundary
         //- Time-series files (master only), one per particle
         PtrList<OFstream> outputs_;
 
+        //- Particle shapes for ParaView: VTK/particles_<time>.vtp and the
+        //  series VTK/particles.vtp.series (master; vtkSegments 0: none)
+        label vtkSegments_;
+        autoPtr<superDEM::VtkWriter> vtk_;
+        autoPtr<superDEM::VtkSeries> vtkSeries_;
+
         //- Steady-state stop: relative range of every C_D over the last
         //  window (in convective times d/Uref) below the tolerance; off if 0
         scalar steadyTolerance_;
@@ -280,6 +287,9 @@ class immersedBoundary
 
         //- Open the time-series files
         void openOutputs();
+
+        //- Write the particle shapes of this time (VTK frame)
+        void writeShapes();
 
         //- Append one line per particle to the time series
         void writeOutputs() const;
