@@ -59,7 +59,8 @@ def set_entry(dict_file, key, value):
 
 def number_of_cells(case):
     owner = Path(case) / "constant" / "polyMesh" / "owner"
-    for line in owner.read_text().splitlines():
+    head = owner.read_bytes()[:4096].decode("ascii", errors="replace")  # ascii or binary
+    for line in head.splitlines():
         if "note" in line and "nCells" in line:
             return int(line.split("nCells:")[1].split()[0])
     raise ValueError(f"{owner}: no nCells note")

@@ -1,0 +1,116 @@
+"""Single-particle generator, steady criterion and the validation pipeline
+(a tiny sphere case through run_case -> summary.csv)."""
+
+import csv
+import math
+
+import numpy as np
+import pytest
+
+from superibm import references as ref
+from superibm import singleparticle as sp
+from superibm import steady, validation
+
+
+def rotate(axis, deg, v):
+    """Rodrigues' rotation of v about axis by deg."""
+    k = np.asarray(axis, dtype=float)
+    k /= np.linalg.norm(k)
+    th = math.radians(deg)
+    v = np.asarray(v, dtype=float)
+    return (v * math.cos(th) + np.cross(k, v) * math.sin(th)
+            + k * np.dot(k, v) * (1 - math.cos(th)))
+
+
+@pytest.mark.parametrize("angle", [0, 15, 30, 45, 60, 75, 90])
+def test_orientation_turns_the_symmetry_axis_in_the_drag_lift_plane(angle):
+    axis, deg = sp.orientation(angle)
+    z = rotate(axis, deg, (0, 0, 1))
+    p = math.radians(angle)
+    assert z == pytest.approx([math.cos(p), -math.sin(p), 0], abs=1e-12)
+    assert z == pytest.approx(sp.symmetry_axis(angle), abs=1e-12)
+
+
+@pytest.mark.parametrize("shape", list(sp.SHAPES))
+def test_all_bodies_have_the_paper_volume(shape):
+    # tables 1 and 4: all bodies are volume-equivalent to the d = 0.1 m sphere
+    assert sp.equivalent_diameter(shape) == pytest.approx(0.1, rel=5e-4)
+
+
+def test_aspect_ratios_of_table4():
+    assert sp.aspect_ratio("superellipsoid-AR2") == pytest.approx(2)
+    assert sp.aspect_ratio("cylinder-AR4") == pytest.approx(4)
+    with pytest.raises(ValueError):
+        sp.shape_name("cylinder", 3)
+
+
+def test_case_files(tmp_path):
+    c = sp.Case(shape="cylinder", re=90, angle=30, resolution=8)
+    d = c.write(tmp_path / "case", steady_entry=True)
+    props = (d / "constant/particleProperties").read_text()
+    u = 90 * sp.NU / sp.equivalent_diameter("cylinder")
+    assert f"Uref            {u:.10g};" in props
+    assert "steadyState" in props and "epsilon1        0.0001;" in props
+    ctrl = (d / "system/controlDict").read_text()
+    dx = c.d / 8
+    # viscous cap nu dt/dx^2 = 1 (the run blows up beyond ~10)
+    assert f"maxDeltaT       {dx * dx / sp.NU:.8g};" in ctrl
+    assert "ddtSchemes      { default backward; }" in (d / "system/fvSchemes").read_text()
+    low = sp.Case(shape="sphere", re=0.1).write(tmp_path / "low", steady_entry=False)
+    assert "steadyState;" in (low / "system/fvSchemes").read_text()
+    assert "consistent          yes;" in (low / "system/fvSolution").read_text()
+    assert "steadyState" not in (low / "constant/particleProperties").read_text()
+
+
+def test_steady_window_spread():
+    t = np.linspace(0, 10, 101)
+    assert steady.window_spread(t, np.full_like(t, 2.0), 1.0) == 0.0
+    # y = t over the last unit: (10 - 9)/9.5
+    assert steady.window_spread(t, t, 1.0) == pytest.approx(1 / 9.5)
+    assert steady.window_spread(t[:5], t[:5], 1.0) is None    # shorter than the window
+    assert steady.is_steady(t, 1 + 1e-5 * np.sin(t), 5.0, 1e-3)
+    assert not steady.is_steady(t, 1 + 1e-2 * np.sin(t), 5.0, 1e-3)
+
+
+def test_summary_rows_of_known_results():
+    # the comparison logic on given numbers (no run): Happel-Brenner x Oseen
+    # at AR 2, phi 0, and a cylinder/superellipsoid ratio
+    res = {}
+    for shape, angle, cd, cl in [("superellipsoid-AR2", 0.0, 233.0, 0.0),
+                                 ("cylinder-AR2", 0.0, 247.7, 0.0)]:
+        name, c = validation.make(shape, 0.1, angle)
+        res[name] = {"name": name, "params": c.params(), "Cd": cd, "Cl": cl, "Ct": 0.0}
+    rows = validation.compare(res)
+    hb = [r for r in rows if r["reference_source"].startswith("Happel")]
+    assert len(hb) == 1
+    c0, _ = ref.happel_brenner_spheroid(0.1, 2)
+    assert hb[0]["reference"] == pytest.approx(229.34 * (1 + 3 * (229.34 * 0.1 / 24) * 0.1 / 16),
+                                               rel=2e-4)
+    assert hb[0]["error_percent"] == pytest.approx(100 * (233.0 / hb[0]["reference"] - 1))
+    ratio = [r for r in rows if "cylinder/superellipsoid" in r["quantity"]]
+    assert ratio[0]["value"] == pytest.approx(247.7 / 233.0)
+    assert ratio[0]["reference"] == pytest.approx(1.0632)
+
+
+def test_pipeline_smoke(tmp_path):
+    """A tiny sphere (Re = 100, D/dx = 4, small box, a few d/U) through
+    run_case and summarise: the CSV has the issue's columns and a row
+    against Clift-Grace-Weber's 1.087 (oracles.md table)."""
+    c = sp.Case(shape="sphere", re=100, resolution=4, upstream=2, downstream=4, side=2,
+                convective_times=4, max_co=2, steady_window=1)
+    name = validation.case_name("sphere", 100, None, 4)
+    res = validation.run_all({name: c}, runs=tmp_path / "runs")
+    rows = validation.summarise(res, tmp_path / "results")
+    with open(tmp_path / "results/summary.csv") as f:
+        reader = csv.DictReader(f)
+        assert reader.fieldnames == validation.COLUMNS
+        table = list(reader)
+    cgw = [r for r in table if r["reference_source"] == "Clift-Grace-Weber"]
+    assert len(cgw) == 1 and cgw[0]["case"] == name
+    assert float(cgw[0]["reference"]) == pytest.approx(1.087, rel=1e-3)
+    # a coarse, short run: only a sanity bound, 50 % of the reference
+    assert float(cgw[0]["value"]) == pytest.approx(1.087, rel=0.5)
+    assert len(rows) == 1 and (tmp_path / "results/report.md").is_file()
+    # resuming: the finished case is not run again
+    again = validation.run_all({name: c}, runs=tmp_path / "runs")
+    assert again[name]["wall_time"] == res[name]["wall_time"]
