@@ -93,11 +93,10 @@ def test_summary_rows_of_known_results():
 
 
 def test_pipeline_smoke(tmp_path):
-    """A tiny sphere (Re = 100, D/dx = 4, small box, a few d/U) through
+    """A tiny sphere (Re = 100, D/dx = 4, 17k cells, 10 d/U) through
     run_case and summarise: the CSV has the issue's columns and a row
     against Clift-Grace-Weber's 1.087 (oracles.md table)."""
-    c = sp.Case(shape="sphere", re=100, resolution=4, upstream=2, downstream=4, side=2,
-                convective_times=4, max_co=2, steady_window=1)
+    c = sp.Case(shape="sphere", re=100, resolution=4, convective_times=10, max_co=2)
     name = validation.case_name("sphere", 100, None, 4)
     res = validation.run_all({name: c}, runs=tmp_path / "runs")
     rows = validation.summarise(res, tmp_path / "results")
@@ -108,7 +107,8 @@ def test_pipeline_smoke(tmp_path):
     cgw = [r for r in table if r["reference_source"] == "Clift-Grace-Weber"]
     assert len(cgw) == 1 and cgw[0]["case"] == name
     assert float(cgw[0]["reference"]) == pytest.approx(1.087, rel=1e-3)
-    # a coarse, short run: only a sanity bound, 50 % of the reference
+    # coarse and short: D/dx = 4 is +31 % after 60 d/U (validation/README);
+    # only a sanity bound here, 50 % of the reference
     assert float(cgw[0]["value"]) == pytest.approx(1.087, rel=0.5)
     assert len(rows) == 1 and (tmp_path / "results/report.md").is_file()
     # resuming: the finished case is not run again

@@ -138,16 +138,27 @@ def _window_mean(t, y, t_window):
     return float(y[sel].mean()), float(y[sel].max() - y[sel].min())
 
 
+def finished(name, case, runs=RUNS, monitor=True):
+    """The stored result of a case, if it ran with these parameters."""
+    f = Path(runs) / name / "result.json"
+    if f.is_file():
+        res = json.loads(f.read_text())
+        params = case.params()
+        params["monitor"] = monitor
+        if res.get("params") == params:
+            return res
+    return None
+
+
 def run_case(name, case, runs=RUNS, monitor=True, log=print):
     """Run one case unless runs/<name>/result.json holds its result."""
     d = Path(runs) / name
     result_file = d / "result.json"
     params = case.params()
     params["monitor"] = monitor
-    if result_file.is_file():
-        res = json.loads(result_file.read_text())
-        if res.get("params") == params:
-            return res
+    done = finished(name, case, runs, monitor)
+    if done:
+        return done
     if d.exists():
         shutil.rmtree(d)
     d.parent.mkdir(parents=True, exist_ok=True)
@@ -559,6 +570,13 @@ def main(argv=None):
             print(k, json.dumps(c.params()))
         return 0
     results = run_all(todo, Path(a.runs), a.jobs)
+    # the summary covers every finished case of the full set, not only
+    # those of this call (--only, --quick)
+    for name, c in {**all_cases(False), **all_cases(True)}.items():
+        if name not in results:
+            done = finished(name, c, Path(a.runs))
+            if done:
+                results[name] = done
     rows = summarise(results, Path(a.results))
     fails = [r for r in rows if r["pass"] == "no"]
     print(f"validation: {len(rows)} rows, {len(fails)} failing -> {a.results}/summary.csv")
