@@ -12,6 +12,8 @@ solver writes the current time and ends.  When the solver has the entry
 monitor only watches.
 """
 
+import os
+import re
 import subprocess
 import time
 from pathlib import Path
@@ -63,7 +65,6 @@ def _series(case):
 def set_stop_now(case):
     ctrl = Path(case) / "system/controlDict"
     text = ctrl.read_text()
-    import re
     text = re.sub(r"^(\s*)stopAt\s+[^;]*;", r"\1stopAt          writeNow;", text,
                   count=1, flags=re.M)
     ctrl.write_text(text)
@@ -77,6 +78,11 @@ def run_to_steady(case, t_conv, window, tolerance, app="superIbmFoam",
     case = Path(case)
     start = time.time()
     stopped_at = None
+    # OpenFOAM sees a file as modified only when its time stamp moved by
+    # more than fileModificationSkew (10 s): date controlDict back, so an
+    # edit early in a short run is not missed
+    ctrl = case / "system/controlDict"
+    os.utime(ctrl, (start - 60, start - 60))
     with open(case / log, "w") as f:
         proc = subprocess.Popen(["nice", "-n", "10", app], cwd=case, env=foam_env(),
                                 stdout=f, stderr=subprocess.STDOUT,

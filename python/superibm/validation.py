@@ -175,7 +175,8 @@ def run_case(name, case, runs=RUNS, monitor=True, log=print):
     cl, _ = _window_mean(s["Time"], s["Cl"], tw)
     ct, _ = _window_mean(s["Time"], s["Ct"], tw)
     res = {
-        "name": name, "params": params, "cells": cases.number_of_cells(d),
+        "name": name, "params": params, "algorithm": case.algorithm,
+        "cells": cases.number_of_cells(d),
         "Cd": cd, "Cl": cl, "Ct": ct, "Cd_window_range": cd_range,
         "steady": run["steady"], "end_time": float(s["Time"][-1]),
         "end_convective_times": float(s["Time"][-1] / case.t_conv),
@@ -340,7 +341,7 @@ def write_csv(path, rows, columns):
             w.writerow({k: _fmt(r.get(k, "")) for k in columns})
 
 
-CASE_COLUMNS = ["name", "cells", "Cd", "Cl", "Ct", "Cd_window_range", "steady",
+CASE_COLUMNS = ["name", "algorithm", "cells", "Cd", "Cl", "Ct", "Cd_window_range", "steady",
                 "end_convective_times", "steps", "wall_time", "core_seconds"]
 
 
@@ -470,11 +471,13 @@ def report(rows, results, figures, out, title="Single-particle validation (issue
     for r in rows:
         lines.append("| " + " | ".join(_fmt(r[c]) for c in COLUMNS) + " |")
     lines += ["", "## Cases", "",
-              "| case | cells | C_D | C_L | C_T | steady | t/(d/U) | steps | wall s |",
-              "|---|---|---|---|---|---|---|---|---|"]
+              "t/(d/U) of a SIMPLE-C case is its pseudo time, 10 iterations per d/U.", "",
+              "| case | algorithm | cells | C_D | C_L | C_T | steady | t/(d/U) | steps | wall s |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
     for name in sorted(results):
         r = results[name]
-        lines.append(f"| {name} | {r['cells']} | {r['Cd']:.5g} | {r['Cl']:.4g} | "
+        alg = r.get("algorithm", r["params"].get("algorithm", ""))
+        lines.append(f"| {name} | {alg} | {r['cells']} | {r['Cd']:.5g} | {r['Cl']:.4g} | "
                      f"{r['Ct']:.4g} | {r['steady']} | {r['end_convective_times']:.1f} | "
                      f"{r['steps']} | {r['wall_time']:.1f} |")
     lines += ["", "## Figures", ""] + [f"![{f}]({f})" for f in figures]
@@ -486,7 +489,9 @@ def summarise(results, out=RESULTS):
     out.mkdir(parents=True, exist_ok=True)
     rows = compare(results)
     write_csv(out / "summary.csv", rows, COLUMNS)
-    write_csv(out / "cases.csv", [results[k] for k in sorted(results)], CASE_COLUMNS)
+    write_csv(out / "cases.csv",
+              [{"algorithm": results[k]["params"].get("algorithm", ""), **results[k]}
+               for k in sorted(results)], CASE_COLUMNS)
     figures = plots(results, out)
     report(rows, results, figures, out)
     return rows
