@@ -51,6 +51,10 @@ def test_two_ranks_match_serial(serial_cavity, tmp_path, method):
     cases.run(case, "superIbmFoam", parallel=2)
     cases.run(case, "reconstructPar", "-latestTime")
     ours, ref = fields(case), fields(serial_cavity)
+    # A closed cavity's p is defined up to a constant, and pRefCell is a
+    # processor-local index (the master's cell 0), so compare p about its mean
+    for f in (ours, ref):
+        f["p"] = f["p"] - f["p"].mean()
     for name in ("U", "p"):
         # Linear solvers converge to 1e-12 absolute; decomposition changes
         # the preconditioner, so agreement is to solver tolerance, not bits.
