@@ -123,6 +123,9 @@ def symmetry_axis(angle):
 # Below this Re the steady path is SIMPLE-C (no time derivative), above it
 # time marching at large maxCo (see Case)
 SIMPLE_BELOW_RE = 10.0
+# central differencing for div(phi,U) up to this grid Reynolds number
+# U dx/nu (Re = 100 at D/dx = 8: 12.5), linearUpwind above
+CENTRAL_MAX_CELL_RE = 20.0
 # pseudo time step of the SIMPLE-C iterations, in d/U: a window of W
 # convective times is 10 W iterations
 SIMPLE_STEP = 0.1
@@ -319,6 +322,11 @@ relaxationFactors
 
     def fv_schemes(self):
         ddt = "steadyState" if self.algorithm == "simple" else "backward"
+        # central convection where the grid Reynolds number U dx/nu allows
+        # it: linearUpwind's diffusion added 2.7 % to the sphere's C_D at
+        # Re = 100, D/dx = 8
+        div = ("Gauss linear" if self.re / self.resolution <= CENTRAL_MAX_CELL_RE
+               else "Gauss linearUpwind grad(U)")
         return f"""FoamFile
 {{
     version     2.0;
@@ -333,7 +341,7 @@ gradSchemes     {{ default Gauss linear; }}
 divSchemes
 {{
     default         none;
-    div(phi,U)      Gauss linearUpwind grad(U);
+    div(phi,U)      {div};
     div((nuEff*dev2(T(grad(U))))) Gauss linear;
 }}
 laplacianSchemes {{ default Gauss linear corrected; }}
