@@ -207,3 +207,29 @@ def test_bad_particle_entries_stop_with_clear_errors(tmp_path, bad, message):
         cases.run(case, "superIbmFoam")
     assert "FOAM FATAL IO ERROR" in str(err.value)
     assert message in str(err.value)
+
+
+def test_fixed_body_holds_still_fluid_without_spurious_flux(stokes_results):
+    """Inside the fixed sphere the fluid is at rest, and the projection
+    keeps every cell divergence-free (no flux created through the body)."""
+    case, _ = stokes_results[16]
+    time = "2"
+    cases.run(case, "postProcess", "-func", "div(phi)", "-time", time)
+    cases.run(case, "postProcess", "-func", "writeCellVolumes", "-time", time)
+    eps = read_internal_field(case / time / "ibmVolumeFraction")
+    u = read_internal_field(case / time / "U")
+    div = read_internal_field(case / time / "div(phi)")
+    vol = read_internal_field(case / time / "V")
+    u_ref = 1e-3
+    inside = eps > 0.999
+    assert inside.sum() > 100
+    # measured max |U| inside / Uref = 1.7e-8 (the forcing is 1e6 times
+    # the viscous rate in fully covered cells)
+    print("max |U| inside / Uref:", np.abs(u[inside]).max() / u_ref)
+    assert np.abs(u[inside]).max() < 1e-6 * u_ref
+    # net flux out of each cell relative to the flux through its face,
+    # Uref * V^(2/3): solver tolerance everywhere, the body included
+    # (measured 6e-10)
+    rel = np.abs(div) * vol / (u_ref * vol ** (2 / 3))
+    print("max cell continuity error:", rel.max(), "in the body:", rel[eps > 0].max())
+    assert rel.max() < 1e-6
