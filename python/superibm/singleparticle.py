@@ -264,9 +264,14 @@ particles
                                    self.side, self.core(), self.growth)
 
     def fv_solution(self):
-        """Linear solvers: GAMG for U as well as p -- at low Re and large
-        time steps the momentum matrix is diffusion-dominated and a
-        smoother alone needs hundreds of sweeps."""
+        """Linear solvers: GAMG for U as well as p on the SIMPLE path -- at
+        low Re the momentum matrix is diffusion-dominated and a smoother
+        alone needs hundreds of sweeps; time marching keeps the smoother
+        (GAMG diverged on the first step at Re = 100, maxCo 2, central
+        convection: that matrix is not diagonally dominant)."""
+        u_solver = ("solver          GAMG;\n        smoother        GaussSeidel;"
+                    if self.algorithm == "simple" else
+                    "solver          smoothSolver;\n        smoother        symGaussSeidel;")
         text = """FoamFile
 {
     version     2.0;
@@ -292,8 +297,7 @@ solvers
     }
     "(U|UFinal)"
     {
-        solver          GAMG;
-        smoother        GaussSeidel;
+        U_SOLVER
         tolerance       1e-8;
         relTol          0;
     }
@@ -318,6 +322,7 @@ relaxationFactors
     fields    { p 1;   pFinal 1; }
 }
 """
+        text = text.replace("U_SOLVER", u_solver)
         return text
 
     def fv_schemes(self):
