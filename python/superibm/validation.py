@@ -508,13 +508,16 @@ def benchmark(res_list=(4, 8, 16), re_list=(1, 100), runs=RUNS / "benchmark",
     for re_ in re_list:
         for r_ in res_list:
             for mode in ("transient", "steady"):
-                kw = (dict(max_co=0.8, convective_times=30.0) if mode == "transient"
-                      else dict(max_co=MAX_CO))
+                # without the steady path: time marching at maxCo 0.8 to
+                # 30 d/U (at low Re under the viscous cap: slow); with it:
+                # the default algorithm, maxCo and stopping criterion
+                kw = (dict(max_co=0.8, convective_times=30.0, algorithm="transient")
+                      if mode == "transient" else dict(max_co=MAX_CO))
                 name, c = make("sphere", re_, resolution=r_, tag=mode, **kw)
                 res = run_case(name, c, runs, monitor=(mode == "steady"))
                 cgw = ref.clift_grace_weber(re_)
                 table.append({"Re": re_, "resolution": r_, "mode": mode,
-                              "maxCo": c.max_co, "cells": res["cells"],
+                              "algorithm": c.algorithm, "maxCo": c.max_co, "cells": res["cells"],
                               "end_convective_times": res["end_convective_times"],
                               "steps": res["steps"], "wall_time": res["wall_time"],
                               "core_seconds": res["core_seconds"], "Cd": res["Cd"],
