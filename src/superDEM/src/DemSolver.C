@@ -271,9 +271,19 @@ void DemSolver::computeForces(double dt)
 
     // ---- particle pairs
     rCache_.resize(n);
+    // Rotation matrices of this evaluation, once per particle (scratch, so
+    // the class layout and the ABI stay unchanged); none for all-sphere
+    // systems, which never read them
+    bool anyNonSphere = false;
+    for (std::size_t i = 0; i < n && !anyNonSphere; ++i)
+    {
+        anyNonSphere = !system_.particleShape(i).isSphere();
+    }
+    std::vector<Eigen::Matrix3d> rot(anyNonSphere ? n : 0);
     double rMax = 0.0;
     for (std::size_t i = 0; i < n; ++i)
     {
+        if (anyNonSphere) rot[i] = system_.rotation(i);
         rCache_[i] = system_.particleShape(i).boundingRadius();
         rMax = std::max(rMax, rCache_[i]);
     }
@@ -313,15 +323,22 @@ void DemSolver::computeForces(double dt)
         }
         else
         {
-            if (!broad_.mayTouch(key, box(i), box(j)))
+            OrientedBox bi, bj;
+            bi.centre = p.position[i];
+            bi.axes = rot[i];
+            bi.halfExtents = si.halfExtents();
+            bj.centre = p.position[j];
+            bj.axes = rot[j];
+            bj.halfExtents = sj.halfExtents();
+            if (!broad_.mayTouch(key, bi, bj))
             {
                 ++stats_.obbRejected;
                 continue;
             }
             const ContactRecord* found = history_.find(key);
             const Eigen::Vector3d* warm = (found && live(*found)) ? &found->normal : nullptr;
-            const BodyPose A(si, p.position[i], system_.rotation(i));
-            const BodyPose B(sj, p.position[j], system_.rotation(j));
+            const BodyPose A(si, p.position[i], rot[i]);
+            const BodyPose B(sj, p.position[j], rot[j]);
             g = bodyBody(A, B, warm, narrow_);
             if (!g.converged) ++stats_.notConverged;
             if (!g.touching)
@@ -355,7 +372,7 @@ void DemSolver::computeForces(double dt)
             if (walls[w].signedDistance(p.position[i]) >= si.boundingRadius()) continue;
             const ContactGeometry g = si.isSphere()
               ? spherePlane(p.position[i], si.a(), walls[w])
-              : bodyPlane(BodyPose(si, p.position[i], system_.rotation(i)), walls[w], narrow_);
+              : bodyPlane(BodyPose(si, p.position[i], rot[i]), walls[w], narrow_);
             if (!g.touching) continue;
             ++stats_.wallContacts;
             stats_.maxRelativeOverlap =

@@ -78,13 +78,16 @@ ContactGeometry bodyPlane
         // including the exact deepest point with weight = overlap
         Eigen::Vector3d sum = g.overlap*deepest;
         double wsum = g.overlap;
+        // Depth of a sample b is -(d0 + nb.b) with the wall normal in the
+        // body frame, so only penetrating samples are moved to the world
+        const Eigen::Vector3d nb = A.rotation.transpose()*w.normal;
+        const double d0 = w.signedDistance(A.position);
         for (const Eigen::Vector3d& b : sq.surfaceSamples())
         {
-            const Eigen::Vector3d x = A.position + A.rotation*b;
-            const double depth = -w.signedDistance(x);
+            const double depth = -(d0 + nb.dot(b));
             if (depth > 0.0)
             {
-                sum += depth*x;
+                sum += depth*(A.position + A.rotation*b);
                 wsum += depth;
             }
         }
@@ -219,11 +222,16 @@ ContactGeometry bodyBody
         // Armijo backtracking (six halvings: a step that still fails is
         // stopped by a kink of a blocky shape, where the depth is converged)
         const double slope = grad.dot(step);
+        // When even the full step predicts a decrease below the stagnation
+        // threshold, any accepted shorter step would end the iteration as
+        // stagnated with a depth change below 1e-9 size: try the full step
+        // only (saves five support evaluations at resting contacts)
+        const int halvings = (-slope <= 1e-9*size) ? 1 : 6;
         double alpha = 1.0;
         bool accepted = false;
         Eigen::Vector3d nNew = n, aNew = pA, bNew = pB;
         double deltaNew = delta;
-        for (int ls = 0; ls < 6; ++ls)
+        for (int ls = 0; ls < halvings; ++ls)
         {
             nNew = (n + alpha*(step(0)*t1 + step(1)*t2)).normalized();
             deltaNew = evaluate(nNew, aNew, bNew);

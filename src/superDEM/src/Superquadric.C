@@ -72,8 +72,8 @@ inline double superellipseSupport
     }
     // Dual exponent q: h = (|P|^q + |Q|^q)^(1/q), maximiser (|P|/h)^(q-1).
     // With m = max, r = min/m and L = log(1 + r^q): h = m e^(L/q), the
-    // larger component e^(-(q-1)L/q) and the smaller r^(q-1) e^(-(q-1)L/q),
-    // so one log, two exp and one log1p in all.
+    // larger component e^(-(q-1)L/q) = e^(L/q)/(1 + r^q) and the smaller
+    // r^(q-1) times that, so one log, two exp and one log1p in all.
     const double q = 2.0/(2.0 - e);
     const double m = std::max(aP, aQ);
     if (m <= 0.0) { X = 0.0; Y = 0.0; return 0.0; }
@@ -85,9 +85,9 @@ inline double superellipseSupport
         rq1 = std::exp((q - 1.0)*lr);
         rq = rq1*r;
     }
-    const double L = std::log1p(rq);
-    const double big = std::exp(-(q - 1.0)/q*L);
-    const double h = m*std::exp(L/q);
+    const double E = std::exp(std::log1p(rq)/q);
+    const double big = E/(1.0 + rq);
+    const double h = m*E;
     if (aP >= aQ)
     {
         X = signOf(P)*big;

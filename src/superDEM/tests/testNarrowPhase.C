@@ -184,3 +184,73 @@ TEST(NarrowPhase, SuperquadricPlaneDepthAndFlatContactPoint)
     EXPECT_GT(t.point.x(), 0.05);
     EXPECT_LT(t.point.x(), 0.05 + 0.003);
 }
+
+
+// The bed's cylinder (a = b = 3.05 mm, c = 3.1 mm, eps1 = 1e-4, eps2 = 1)
+// in hand-computed configurations: side by side, end to end, crossed (side
+// on end face), and on a plane lying and standing. Cold and warm starts
+// must give the analytic overlap and normal.
+TEST(NarrowPhase, BedCylinderHandComputedContacts)
+{
+    const double a = 3.05e-3, c = 3.1e-3, dl = 2e-5;
+    const Superquadric cyl(a, a, c, 1e-4, 1.0);
+    const Matrix3d I = Matrix3d::Identity();
+    // quarter turn about y (body z -> world x), exact entries: with eps1 =
+    // 1e-4 a round-off axial component of 1e-16 already moves the support
+    // point of the side most of the way to the rim (r^(q-1), q-1 = 5e-5)
+    Matrix3d toX;
+    toX << 0, 0, 1,
+           0, 1, 0,
+          -1, 0, 0;
+    const Vector3d x0(0.01, 0.02, 0.03);
+
+    struct Case { Vector3d offset; Matrix3d RB; Vector3d normal; double hA; };
+    const Case cases[] =
+    {
+        {Vector3d(2*a - dl, 0, 0), I, Vector3d::UnitX(), a},      // side by side
+        {Vector3d(0, 0, 2*c - dl), I, Vector3d::UnitZ(), c},      // end to end
+        {Vector3d(0, 0, c + a - dl), toX, Vector3d::UnitZ(), c},  // crossed
+        {Vector3d(0, -(2*a - dl), 0), toX, -Vector3d::UnitY(), a} // crossed sides
+    };
+    for (const Case& k : cases)
+    {
+        const BodyPose A(cyl, x0, I), B(cyl, x0 + k.offset, k.RB);
+        const ContactGeometry g = bodyBody(A, B);
+        ASSERT_TRUE(g.touching);
+        EXPECT_NEAR(g.overlap, dl, 1e-3*dl);
+        EXPECT_NEAR((g.normal - k.normal).norm(), 0.0, 1e-6);
+        // contact point in the overlap layer, on the centre line's plane
+        EXPECT_NEAR((g.point - x0).dot(k.normal), k.hA - 0.5*dl, 1e-3*dl);
+        // warm start from the converged normal (resting contact)
+        const Vector3d w = g.normal;
+        const ContactGeometry h = bodyBody(A, B, &w);
+        ASSERT_TRUE(h.touching);
+        EXPECT_NEAR(h.overlap, dl, 1e-3*dl);
+        EXPECT_NEAR((h.normal - k.normal).norm(), 0.0, 1e-6);
+    }
+
+    // separated by 1e-5 along the side: no contact, cold and warm
+    {
+        const BodyPose A(cyl, x0, I), B(cyl, x0 + Vector3d(2*a + 1e-5, 0, 0), I);
+        EXPECT_FALSE(bodyBody(A, B).touching);
+        const Vector3d w = Vector3d::UnitX();
+        EXPECT_FALSE(bodyBody(A, B, &w).touching);
+    }
+
+    // on the plane z = 0: lying (axis along x) and standing; the contact
+    // point is below the centre, half-way into the overlap
+    const PlaneWall floor(Vector3d(0, 0, 0), Vector3d(0, 0, 1));
+    const ContactGeometry lying = bodyPlane(BodyPose(cyl, Vector3d(0.01, 0.02, a - dl), toX), floor);
+    ASSERT_TRUE(lying.touching);
+    EXPECT_NEAR(lying.overlap, dl, 1e-12);
+    EXPECT_NEAR((lying.normal + Vector3d::UnitZ()).norm(), 0.0, 1e-15);
+    EXPECT_NEAR(lying.point.x(), 0.01, 1e-7);
+    EXPECT_NEAR(lying.point.y(), 0.02, 1e-7);
+    EXPECT_NEAR(lying.point.z(), -0.5*dl, 1e-12);
+    const ContactGeometry standing = bodyPlane(BodyPose(cyl, Vector3d(0.01, 0.02, c - dl), I), floor);
+    ASSERT_TRUE(standing.touching);
+    EXPECT_NEAR(standing.overlap, dl, 1e-12);
+    EXPECT_NEAR(standing.point.x(), 0.01, 1e-7);
+    EXPECT_NEAR(standing.point.y(), 0.02, 1e-7);
+    EXPECT_NEAR(standing.point.z(), -0.5*dl, 1e-12);
+}
