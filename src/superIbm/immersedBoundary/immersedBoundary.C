@@ -248,7 +248,6 @@ void Foam::immersedBoundary::moveParticles(const scalar deltaT)
     label nSub = 1;
     if (anyFree_)
     {
-        const superDEM::ParticleState& ps = dem_.system().particles();
         scalar vMax = 0.1;
         forAll(names_, i)
         {
@@ -272,7 +271,7 @@ void Foam::immersedBoundary::moveParticles(const scalar deltaT)
         lastAngularAcceleration_[i] = toFoam(Eigen::Vector3d((ps.omega[i] - w0[i])/deltaT));
     }
 
-    if (anyFree_ && (mesh_.time().timeIndex() % 100 == 1 || nSub > 1000))
+    if (anyFree_ && (mesh_.time().timeIndex() % 100 == 1 || nSub > maxSubSteps_))
     {
         Info<< "immersedBoundary: " << nSub << " DEM sub-steps of "
             << deltaT/nSub << " s" << endl;
