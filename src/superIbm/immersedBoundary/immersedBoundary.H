@@ -53,8 +53,9 @@ Description
 
     Output: postProcessing/particles/<startTime>/<name>.dat (time series of
     force, torque, C_D, C_L, C_T, position, velocity), the field
-    ibmVolumeFraction (sum of eps_p) with the fields, and the particle state
-    in <time>/uniform/particleState for exact restarts.
+    ibmVolumeFraction (sum of eps_p) with the fields, the particle state
+    in <time>/uniform/particleState for exact restarts, and the particle
+    shapes VTK/particles_<time>.vtp with VTK/particles.vtp.series.
 
 Usage
     constant/particleProperties (gravity, materials, interactions, walls,
@@ -67,6 +68,7 @@ Usage
     maxParticleCo   0.5;            // cells a particle surface may move per
                                     // step, with adjustTimeStep (optional)
     maxSubSteps     1000;           // DEM sub-steps per fluid step (optional)
+    vtkSegments     16;             // VTK/particles_<t>.vtp resolution, 0: none
 
     coefficients                    // for C_D, C_L, C_T (optional)
     {
