@@ -136,6 +136,29 @@ void checkRegion(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double R)
     }
 }
 
+//- Add a particle of template t at x unless it would overlap something;
+//  the orientation is drawn here, after x, by both insertion methods
+bool insertAt
+(
+    Insertion& insertion,
+    ParticleSystem& ps,
+    const ParticleTemplate& t,
+    InsertionGrid& grid,
+    const Eigen::Vector3d& x
+)
+{
+    const Eigen::Quaterniond q =
+        t.randomOrientation ? insertion.randomRotation() : t.orientation;
+    const BodyPose A(ps.shape(t.shape), x, rotationMatrix(q));
+    if (grid.blocked(A)) return false;
+    const std::size_t i =
+        ps.addParticle(t.shape, t.material, x, q, t.velocity, t.omega, t.mode);
+    ps.particles().prescribedVelocity[i] = t.velocity;
+    ps.particles().prescribedOmega[i] = t.omega;
+    grid.add(i);
+    return true;
+}
+
 } // anonymous namespace
 
 
@@ -204,14 +227,7 @@ std::size_t Insertion::lattice
     {
         Eigen::Vector3d x = start + pitch*Eigen::Vector3d(kx, ky, kz);
         for (int k = 0; k < 3; ++k) x(k) += shift*(2.0*uniform() - 1.0);
-        const Eigen::Quaterniond q = t.randomOrientation ? randomRotation() : t.orientation;
-        const BodyPose A(s, x, rotationMatrix(q));
-        if (grid.blocked(A)) continue;
-        const std::size_t i = ps.addParticle(t.shape, t.material, x, q, t.velocity, t.omega, t.mode);
-        ps.particles().prescribedVelocity[i] = t.velocity;
-        ps.particles().prescribedOmega[i] = t.omega;
-        grid.add(i);
-        ++added;
+        added += insertAt(*this, ps, t, grid, x);
     }
     return added;
 }
@@ -242,15 +258,7 @@ std::size_t Insertion::randomSequential
         {
             Eigen::Vector3d x;
             for (int k = 0; k < 3; ++k) x(k) = a(k) + span(k)*uniform();
-            const Eigen::Quaterniond q = t.randomOrientation ? randomRotation() : t.orientation;
-            const BodyPose A(s, x, rotationMatrix(q));
-            if (grid.blocked(A)) continue;
-            const std::size_t i =
-                ps.addParticle(t.shape, t.material, x, q, t.velocity, t.omega, t.mode);
-            ps.particles().prescribedVelocity[i] = t.velocity;
-            ps.particles().prescribedOmega[i] = t.omega;
-            grid.add(i);
-            placed = true;
+            placed = insertAt(*this, ps, t, grid, x);
         }
         if (!placed) break;
         ++added;
