@@ -89,11 +89,15 @@ int main(int argc, char *argv[])
         #include "readDyMControls.H"
         #include "CourantNo.H"
         #include "setDeltaT.H"
-        if (adjustTimeStep && ibm.maxDeltaT() < runTime.deltaTValue())
+        if (adjustTimeStep)
         {
             // superIbmFoam: moving particles limit the step too
-            runTime.setDeltaT(ibm.maxDeltaT());
-            Info<< "deltaT = " << runTime.deltaTValue() << " (particles)" << endl;
+            const scalar particleDeltaT = ibm.maxDeltaT();
+            if (particleDeltaT < runTime.deltaTValue())
+            {
+                runTime.setDeltaT(particleDeltaT);
+                Info<< "deltaT = " << particleDeltaT << " (particles)" << endl;
+            }
         }
 
         ++runTime;

@@ -218,6 +218,20 @@ void Foam::immersedBoundary::innerMomenta
 }
 
 
+Foam::scalar Foam::immersedBoundary::demTimeStep() const
+{
+    // The contact time scale at the fastest particle speed (at least
+    // 0.1 m/s so a resting bed still resolves a contact)
+    const superDEM::ParticleState& ps = dem_.system().particles();
+    scalar vMax = 0.1;
+    forAll(names_, i)
+    {
+        vMax = max(vMax, scalar(ps.velocity[i].norm()));
+    }
+    return dem_.recommendedTimeStep(vMax);
+}
+
+
 void Foam::immersedBoundary::moveParticles(const scalar deltaT)
 {
     const superDEM::ParticleState& ps = dem_.system().particles();
@@ -243,18 +257,10 @@ void Foam::immersedBoundary::moveParticles(const scalar deltaT)
         w0[i] = ps.omega[i];
     }
 
-    // DEM sub-steps: the contact time scale at the fastest particle speed
-    // (at least 0.1 m/s so a resting bed still resolves a contact)
     label nSub = 1;
     if (anyFree_)
     {
-        scalar vMax = 0.1;
-        forAll(names_, i)
-        {
-            vMax = max(vMax, scalar(ps.velocity[i].norm()));
-        }
-        const scalar dtDem = dem_.recommendedTimeStep(vMax);
-        nSub = max(label(1), label(std::ceil(deltaT/dtDem)));
+        nSub = max(label(1), label(std::ceil(deltaT/demTimeStep())));
         if (nSub > maxSubSteps_)
         {
             WarningInFunction
@@ -716,7 +722,6 @@ Foam::scalar Foam::immersedBoundary::maxDeltaT() const
     const superDEM::ParticleState& ps = dem_.system().particles();
     const scalarField& V = mesh_.V();
     scalar dt = GREAT;
-    scalar vMax = 0.1;
     forAll(names_, i)
     {
         if (ps.mode[i] == superDEM::MotionMode::Fixed)
@@ -736,11 +741,10 @@ Foam::scalar Foam::immersedBoundary::maxDeltaT() const
         {
             dt = min(dt, maxParticleCo_*h/speed);
         }
-        vMax = max(vMax, scalar(ps.velocity[i].norm()));
     }
     if (anyFree_)
     {
-        dt = min(dt, maxSubSteps_*dem_.recommendedTimeStep(vMax));
+        dt = min(dt, maxSubSteps_*demTimeStep());
     }
     return returnReduce(dt, minOp<scalar>());
 }

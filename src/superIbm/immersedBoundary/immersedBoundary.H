@@ -275,6 +275,9 @@ class immersedBoundary
         //- Sum of eps*u*V and of eps*(x-X)^u*V for particle i
         void innerMomenta(const volVectorField& U, List<vector>& P, List<vector>& L) const;
 
+        //- DEM sub-step for the fastest particle (contact time scale)
+        scalar demTimeStep() const;
+
         //- Advance the particles over the fluid step
         void moveParticles(const scalar deltaT);
 
