@@ -8,23 +8,15 @@ import numpy as np
 import pytest
 
 from superibm import cases
-from superibm.blockmesh import periodic_cube
 from superibm.foamio import read_internal_field
 from superibm.particles import particle_series
 from superibm.references import zick_homsy
 
-CUBE = 2.03  # periodic cube side for a d = 1 sphere: phi = 0.0626
+CUBE = cases.PERIODIC_CUBE
 
 
 def stokes_case(tmp_path, n, end_time=3.0, dt=0.05, name="case"):
-    case = cases.copy_case("periodicSphereStokes", tmp_path / name)
-    (case / "system/blockMeshDict").write_text(periodic_cube(CUBE, n))
-    cases.set_entry(case / "system/controlDict", "deltaT", dt)
-    cases.set_entry(case / "system/controlDict", "endTime", end_time)
-    cases.set_entry(case / "system/controlDict", "writeFormat", "ascii")
-    cases.set_entry(case / "system/controlDict", "writeInterval", end_time)
-    cases.run(case, "blockMesh")
-    return case
+    return cases.periodic_sphere_case(tmp_path / name, n, end_time, dt)
 
 
 def particles_dict(entries):

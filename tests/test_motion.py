@@ -10,12 +10,11 @@ import numpy as np
 import pytest
 
 from superibm import cases
-from superibm.blockmesh import periodic_cube
 from superibm.particles import particle_series
 from superibm.summary import spin_torque
 from superibm.vtp import read_vtp
 
-CUBE = 2.03  # periodic cube side for a d = 1 sphere: phi = 0.0626
+CUBE = cases.PERIODIC_CUBE
 
 
 def test_spinning_sphere_torque_matches_stokes(tmp_path):
@@ -36,17 +35,13 @@ def test_spinning_sphere_torque_matches_stokes(tmp_path):
 def periodic_box_case(tmp_path, name, particle, n=16, dt=0.05, end=2.0):
     """The Stokes cube without the driving force, fluid at rest, one sphere
     described by `particle` (entries inside its dictionary)."""
-    case = cases.copy_case("periodicSphereStokes", tmp_path / name)
+    case = cases.periodic_sphere_case(tmp_path / name, n, end, dt)
     (case / "constant/fvOptions").unlink()
-    (case / "system/blockMeshDict").write_text(periodic_cube(CUBE, n))
     u = (case / "0/U").read_text()
     (case / "0/U").write_text(re.sub(r"internalField[^;]*;",
                                      "internalField uniform (0 0 0);", u))
     props = case / "constant/particleProperties"
     props.write_text(props.read_text().replace("motion          fixed;", particle))
-    for key, value in (("deltaT", dt), ("endTime", end), ("writeInterval", end)):
-        cases.set_entry(case / "system/controlDict", key, value)
-    cases.run(case, "blockMesh")
     return case
 
 

@@ -46,7 +46,7 @@ def test_aspect_ratios_of_table4():
 
 def test_case_files(tmp_path):
     c = sp.Case(shape="cylinder", re=90, angle=30, resolution=8)
-    d = c.write(tmp_path / "case", steady_entry=True)
+    d = c.write(tmp_path / "case")
     props = (d / "constant/particleProperties").read_text()
     u = 90 * sp.NU / sp.equivalent_diameter("cylinder")
     assert f"Uref            {u:.10g};" in props
@@ -56,7 +56,7 @@ def test_case_files(tmp_path):
     # viscous cap nu dt/dx^2 = 1 (the run blows up beyond ~10)
     assert f"maxDeltaT       {dx * dx / sp.NU:.8g};" in ctrl
     assert "ddtSchemes      { default backward; }" in (d / "system/fvSchemes").read_text()
-    low = sp.Case(shape="sphere", re=0.1).write(tmp_path / "low", steady_entry=False)
+    low = sp.Case(shape="sphere", re=0.1, steady_stop=False).write(tmp_path / "low")
     assert "steadyState;" in (low / "system/fvSchemes").read_text()
     assert "consistent          yes;" in (low / "system/fvSolution").read_text()
     assert "steadyState" not in (low / "constant/particleProperties").read_text()

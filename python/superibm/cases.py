@@ -5,6 +5,8 @@ import shutil
 import subprocess
 from pathlib import Path
 
+from .blockmesh import periodic_cube
+
 REPO = Path(__file__).resolve().parents[2]
 TUTORIALS = REPO / "tutorials"
 
@@ -78,3 +80,20 @@ def number_of_cells(case):
         if "note" in line and "nCells" in line:
             return int(line.split("nCells:")[1].split()[0])
     raise ValueError(f"{owner}: no nCells note")
+
+
+# Side of the periodic cube of tutorials/periodicSphereStokes for its d = 1
+# sphere: solid fraction 0.0626
+PERIODIC_CUBE = 2.03
+
+
+def periodic_sphere_case(dest, n, end_time, dt=0.05):
+    """tutorials/periodicSphereStokes in dest on an n^3 mesh, run to
+    end_time with step dt and written (ascii) at the end; blockMesh done."""
+    case = copy_case("periodicSphereStokes", dest)
+    (case / "system/blockMeshDict").write_text(periodic_cube(PERIODIC_CUBE, n))
+    for key, value in (("deltaT", dt), ("endTime", end_time),
+                       ("writeFormat", "ascii"), ("writeInterval", end_time)):
+        set_entry(case / "system/controlDict", key, value)
+    run(case, "blockMesh")
+    return case

@@ -154,7 +154,7 @@ class Case:
                  upstream=5.0, downstream=15.0, side=5.0,
                  growth=1.2, convective_times=30.0, max_co=2.0,
                  steady_tolerance=1e-3, steady_window=5.0, algorithm=None,
-                 max_viscous_number=1.0):
+                 max_viscous_number=1.0, steady_stop=True):
         if shape not in SHAPES:
             raise ValueError(f"unknown shape {shape}; known: {', '.join(SHAPES)}")
         self.shape, self.re, self.angle = shape, float(re), float(angle)
@@ -169,6 +169,8 @@ class Case:
             raise ValueError("algorithm is transient or simple")
         self.algorithm = algorithm
         self.max_viscous_number = float(max_viscous_number)
+        # write the steadyState entry (the solver ends once steady)
+        self.steady_stop = bool(steady_stop)
 
     # derived quantities
     @property
@@ -192,7 +194,8 @@ class Case:
         return {k: getattr(self, k) for k in (
             "shape", "re", "angle", "resolution", "upstream", "downstream",
             "side", "growth", "convective_times", "max_co",
-            "steady_tolerance", "steady_window", "algorithm", "max_viscous_number")}
+            "steady_tolerance", "steady_window", "algorithm", "max_viscous_number",
+            "steady_stop")}
 
     def core(self):
         """Half-width of the uniform core in units of d: the body's largest
@@ -202,7 +205,7 @@ class Case:
         return max(0.75, (half + 2 * self.dx) / self.d)
 
     # file contents
-    def particle_dict(self, steady_entry=False):
+    def particle_dict(self, steady_entry):
         kind, size, e1, e2 = SHAPES[self.shape]
         if kind == "sphere":
             geom = f"shape           sphere;\n        diameter        {size:g};"
@@ -360,7 +363,7 @@ snGradSchemes   {{ default corrected; }}
     def end_time(self):
         return self.convective_times * self.t_conv
 
-    def write(self, dest, steady_entry=None):
+    def write(self, dest):
         """Make the case in dest (created from the matching tutorial)."""
         dest = Path(dest)
         if not (dest / "system").is_dir():
@@ -368,9 +371,7 @@ snGradSchemes   {{ default corrected; }}
                             ignore=shutil.ignore_patterns(
                                 "processor*", "log.*", "postProcessing", "[1-9]*",
                                 "polyMesh", "README.md", "Allrun", "Allclean", "summary"))
-        if steady_entry is None:
-            steady_entry = solver_has_steady_state()
-        (dest / "constant/particleProperties").write_text(self.particle_dict(steady_entry))
+        (dest / "constant/particleProperties").write_text(self.particle_dict(self.steady_stop))
         (dest / "system/blockMeshDict").write_text(self.mesh_dict())
         (dest / "system/fvSolution").write_text(self.fv_solution())
         (dest / "system/fvSchemes").write_text(self.fv_schemes())
@@ -389,8 +390,7 @@ snGradSchemes   {{ default corrected; }}
         for key, value in [("endTime", f"{end:.8g}"), ("deltaT", f"{dt0:.8g}"),
                            ("adjustTimeStep", adjust), ("maxCo", f"{self.max_co:g}"),
                            ("maxDeltaT", f"{max_dt:.8g}"), ("writeControl", "adjustable"),
-                           ("writeInterval", f"{end:.8g}"), ("stopAt", "endTime"),
-                           ("runTimeModifiable", "true")]:
+                           ("writeInterval", f"{end:.8g}"), ("stopAt", "endTime")]:
             _set(ctrl, key, value)
         return dest
 
@@ -405,14 +405,6 @@ def _set(path, key, value):
     else:
         text = text.rstrip("\n") + "\n" + line + "\n"
     Path(path).write_text(text)
-
-
-def solver_has_steady_state():
-    """Does this tree's superIbmFoam know the `steadyState` entry of
-    particleProperties?  (Until it does, the entry would be a fatal
-    unknown keyword and the stopping criterion runs in Python.)"""
-    src = Path(__file__).resolve().parents[2] / "src/superIbm/immersedBoundary/immersedBoundary.C"
-    return src.is_file() and '"steadyState"' in src.read_text()
 
 
 def default_domain(re):

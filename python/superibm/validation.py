@@ -138,25 +138,22 @@ def _window_mean(t, y, t_window):
     return float(y[sel].mean()), float(y[sel].max() - y[sel].min())
 
 
-def finished(name, case, runs=RUNS, monitor=True):
+def finished(name, case, runs=RUNS):
     """The stored result of a case, if it ran with these parameters."""
     f = Path(runs) / name / "result.json"
     if f.is_file():
         res = json.loads(f.read_text())
-        params = case.params()
-        params["monitor"] = monitor
-        if res.get("params") == params:
+        if res.get("params") == case.params():
             return res
     return None
 
 
-def run_case(name, case, runs=RUNS, monitor=True, log=print):
+def run_case(name, case, runs=RUNS, log=print):
     """Run one case unless runs/<name>/result.json holds its result."""
     d = Path(runs) / name
     result_file = d / "result.json"
     params = case.params()
-    params["monitor"] = monitor
-    done = finished(name, case, runs, monitor)
+    done = finished(name, case, runs)
     if done:
         return done
     if d.exists():
@@ -167,8 +164,7 @@ def run_case(name, case, runs=RUNS, monitor=True, log=print):
     cases.run(d, "blockMesh")
     mesh_time = time.time() - t0
     log(f"validation: {name}: {cases.number_of_cells(d)} cells, running ...")
-    run = run_to_steady(d, case.t_conv, case.steady_window, case.steady_tolerance,
-                        monitor=monitor)
+    run = run_to_steady(d, case.t_conv, case.steady_window, case.steady_tolerance)
     s = particle_series(d, case.particle_name())
     tw = case.steady_window * case.t_conv
     cd, cd_range = _window_mean(s["Time"], s["Cd"], tw)
@@ -191,14 +187,14 @@ def run_case(name, case, runs=RUNS, monitor=True, log=print):
     return res
 
 
-def run_all(todo, runs=RUNS, jobs=1, monitor=True):
+def run_all(todo, runs=RUNS, jobs=1):
     results = {}
     if jobs <= 1:
         for name, c in todo.items():
-            results[name] = run_case(name, c, runs, monitor)
+            results[name] = run_case(name, c, runs)
     else:
         with ThreadPoolExecutor(max_workers=jobs) as pool:
-            futs = {name: pool.submit(run_case, name, c, runs, monitor)
+            futs = {name: pool.submit(run_case, name, c, runs)
                     for name, c in todo.items()}
             for name, f in futs.items():
                 results[name] = f.result()
@@ -511,10 +507,11 @@ def benchmark(res_list=(4, 8, 16), re_list=(1, 100), runs=RUNS / "benchmark",
                 # without the steady path: time marching at maxCo 0.8 to
                 # 30 d/U (at low Re under the viscous cap: slow); with it:
                 # the default algorithm, maxCo and stopping criterion
-                kw = (dict(max_co=0.8, convective_times=30.0, algorithm="transient")
+                kw = (dict(max_co=0.8, convective_times=30.0, algorithm="transient",
+                           steady_stop=False)
                       if mode == "transient" else dict(max_co=MAX_CO))
                 name, c = make("sphere", re_, resolution=r_, tag=mode, **kw)
-                res = run_case(name, c, runs, monitor=(mode == "steady"))
+                res = run_case(name, c, runs)
                 cgw = ref.clift_grace_weber(re_)
                 table.append({"Re": re_, "resolution": r_, "mode": mode,
                               "algorithm": c.algorithm, "maxCo": c.max_co, "cells": res["cells"],
