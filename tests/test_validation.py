@@ -114,3 +114,40 @@ def test_pipeline_smoke(tmp_path):
     # resuming: the finished case is not run again
     again = validation.run_all({name: c}, runs=tmp_path / "runs")
     assert again[name]["wall_time"] == res[name]["wall_time"]
+
+
+def test_stokes_initial_field_is_stokes_flow():
+    """The SIMPLE path's initial field: no slip on the sphere, the stream
+    far away, divergence-free, and grad p = nu lap u (Stokes' equations),
+    checked by central differences at points around the sphere."""
+    from superibm.initial import stokes_sphere_flow
+    a, u, nu = 0.05, 2e-3, 1.5e-5
+    rng = np.random.default_rng(3)
+    dirs = rng.normal(size=(20, 3))
+    dirs /= np.linalg.norm(dirs, axis=1)[:, None]
+    vel, _ = stokes_sphere_flow(a * dirs, a, u, nu)
+    assert np.abs(vel).max() < 1e-12 * u
+    far, _ = stokes_sphere_flow(1e6 * a * dirs, a, u, nu)
+    assert np.abs(far - [u, 0, 0]).max() < 1e-5 * u
+    inside, _ = stokes_sphere_flow(0.5 * a * dirs, a, u, nu)
+    assert np.abs(inside).max() == 0.0
+
+    x0 = a * rng.uniform(1.3, 3.0, size=(10, 1)) * dirs[:10]
+    h = 1e-4 * a
+    e = np.eye(3) * h
+    div = np.zeros(len(x0))
+    lap = np.zeros((len(x0), 3))
+    gradp = np.zeros((len(x0), 3))
+    v0, _ = stokes_sphere_flow(x0, a, u, nu)
+    for k in range(3):
+        vp, pp = stokes_sphere_flow(x0 + e[k], a, u, nu)
+        vm, pm = stokes_sphere_flow(x0 - e[k], a, u, nu)
+        div += (vp[:, k] - vm[:, k]) / (2 * h)
+        lap += (vp - 2 * v0 + vm) / h**2
+        gradp[:, k] = (pp - pm) / (2 * h)
+    scale = u / a
+    assert np.abs(div).max() < 1e-6 * scale
+    assert np.abs(gradp - nu * lap).max() < 1e-4 * nu * u / a**2
+    # the SIMPLE path (Re < 10) starts from it, time marching from the stream
+    assert sp.Case(shape="sphere", re=0.1).initial == "stokes"
+    assert sp.Case(shape="sphere", re=100).initial == "uniform"

@@ -154,7 +154,7 @@ class Case:
                  upstream=5.0, downstream=15.0, side=5.0,
                  growth=1.2, convective_times=30.0, max_co=2.0,
                  steady_tolerance=1e-3, steady_window=5.0, algorithm=None,
-                 max_viscous_number=1.0, steady_stop=True):
+                 max_viscous_number=1.0, steady_stop=True, initial=None):
         if shape not in SHAPES:
             raise ValueError(f"unknown shape {shape}; known: {', '.join(SHAPES)}")
         self.shape, self.re, self.angle = shape, float(re), float(angle)
@@ -171,6 +171,13 @@ class Case:
         self.max_viscous_number = float(max_viscous_number)
         # write the steadyState entry (the solver ends once steady)
         self.steady_stop = bool(steady_stop)
+        # initial field: Stokes flow past the equivalent sphere for the
+        # SIMPLE path (see initial.py), the uniform stream otherwise
+        if initial is None:
+            initial = "stokes" if algorithm == "simple" else "uniform"
+        if initial not in ("uniform", "stokes"):
+            raise ValueError("initial is uniform or stokes")
+        self.initial = initial
 
     # derived quantities
     @property
@@ -195,7 +202,7 @@ class Case:
             "shape", "re", "angle", "resolution", "upstream", "downstream",
             "side", "growth", "convective_times", "max_co",
             "steady_tolerance", "steady_window", "algorithm", "max_viscous_number",
-            "steady_stop")}
+            "steady_stop", "initial")}
 
     def core(self):
         """Half-width of the uniform core in units of d: the body's largest
@@ -357,6 +364,12 @@ interpolationSchemes {{ default linear; }}
 snGradSchemes   {{ default corrected; }}
 """
 
+    def initialise(self, dest):
+        """Initial fields once the mesh is made (blockMesh run in dest)."""
+        if self.initial == "stokes":
+            from .initial import write_stokes_initial_fields
+            write_stokes_initial_fields(dest, self.d, self.u, NU)
+
     def particle_name(self):
         return self.shape.replace("-", "_")
 
@@ -480,10 +493,18 @@ if __name__ == "__main__":
     add_arguments(parser)
     parser.add_argument("--summary", action="store_true",
                         help="print the coefficients of the case in DIR and stop")
+    parser.add_argument("--initialise", action="store_true",
+                        help="after blockMesh: write the initial fields of the case in DIR"
+                             " (Stokes flow for the SIMPLE path) and stop")
     parser.add_argument("dir")
     args = parser.parse_args()
     if args.summary:
         print(summary(args.dir))
+        raise SystemExit(0)
+    if args.initialise:
+        c = Case(**json.loads((Path(args.dir) / "case.json").read_text()))
+        c.initialise(args.dir)
+        print(f"{args.dir}: initial field {c.initial}")
         raise SystemExit(0)
     c = case_from_args(args)
     c.write(args.dir)

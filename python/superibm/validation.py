@@ -143,7 +143,9 @@ def finished(name, case, runs=RUNS):
     f = Path(runs) / name / "result.json"
     if f.is_file():
         res = json.loads(f.read_text())
-        if res.get("params") == case.params():
+        stored = dict(res.get("params", {}))
+        stored.setdefault("initial", "uniform")  # runs before the Stokes start
+        if stored == case.params():
             return res
     return None
 
@@ -162,18 +164,24 @@ def run_case(name, case, runs=RUNS, log=print):
     case.write(d)
     t0 = time.time()
     cases.run(d, "blockMesh")
+    case.initialise(d)
     mesh_time = time.time() - t0
     log(f"validation: {name}: {cases.number_of_cells(d)} cells, running ...")
     run = run_to_steady(d, case.t_conv, case.steady_window, case.steady_tolerance)
     s = particle_series(d, case.particle_name())
     tw = case.steady_window * case.t_conv
     cd, cd_range = _window_mean(s["Time"], s["Cd"], tw)
+    # what the stop does not see: the relative change of C_D over the last
+    # 10 d/U (100 SIMPLE-C iterations), a measure of unfinished convergence
+    t, cds = np.asarray(s["Time"]), np.asarray(s["Cd"])
+    back = np.searchsorted(t, t[-1] - 10 * case.t_conv)
+    drift = float((cds[-1] - cds[back]) / cds[-1]) if t[-1] - t[0] >= 10 * case.t_conv else None
     cl, _ = _window_mean(s["Time"], s["Cl"], tw)
     ct, _ = _window_mean(s["Time"], s["Ct"], tw)
     res = {
         "name": name, "params": params, "algorithm": case.algorithm,
         "cells": cases.number_of_cells(d),
-        "Cd": cd, "Cl": cl, "Ct": ct, "Cd_window_range": cd_range,
+        "Cd": cd, "Cl": cl, "Ct": ct, "Cd_window_range": cd_range, "Cd_drift_10": drift,
         "steady": run["steady"], "end_time": float(s["Time"][-1]),
         "end_convective_times": float(s["Time"][-1] / case.t_conv),
         "steps": int(len(s["Time"])), "wall_time": run["wall_time"],
@@ -337,7 +345,8 @@ def write_csv(path, rows, columns):
             w.writerow({k: _fmt(r.get(k, "")) for k in columns})
 
 
-CASE_COLUMNS = ["name", "algorithm", "cells", "Cd", "Cl", "Ct", "Cd_window_range", "steady",
+CASE_COLUMNS = ["name", "algorithm", "cells", "Cd", "Cl", "Ct", "Cd_window_range", "Cd_drift_10",
+                "steady",
                 "end_convective_times", "steps", "wall_time", "core_seconds"]
 
 
