@@ -31,6 +31,7 @@ set(SUPERDEM_SOURCES
     src/NeighbourSearch.C
     src/BroadPhase.C
     src/NarrowPhase.C
+    src/CylinderContact.C
     src/ContactLaw.C
     src/DemSolver.C
     src/Insertion.C
@@ -83,6 +84,7 @@ if(SUPERDEM_BUILD_TESTS)
         testIntegrator
         testNeighbourSearch
         testNarrowPhase
+        testCylinderContact
         testContactLaw
         testResting
         testStress

@@ -64,6 +64,7 @@ ContactGeometry bodyPlane
 {
     const Superquadric& sq = *A.shape;
     if (sq.isSphere()) return spherePlane(A.position, sq.a(), w);
+    if (s.exactCylinders && sq.isCylinder()) return cylinderPlane(A, w);
 
     ContactGeometry g;
     g.normal = -w.normal;
@@ -116,6 +117,10 @@ ContactGeometry bodyBody
     if (A.shape->isSphere() && B.shape->isSphere())
     {
         return sphereSphere(A.position, A.shape->a(), B.position, B.shape->a());
+    }
+    if (s.exactCylinders && A.shape->isCylinder() && B.shape->isCylinder())
+    {
+        return cylinderCylinder(A, B, warmNormal, s);
     }
 
     const Eigen::Vector3d d = B.position - A.position;

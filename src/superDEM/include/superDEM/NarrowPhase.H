@@ -24,6 +24,34 @@ Description
       start is the best of the centre line and the six oriented face axes
       of A and B. The contact point is the midpoint of the two deepest
       points s_A(n), s_B(-n).
+    - cylinders (Superquadric::isCylinder(): eps2 = 1, a = b, eps1 <= 1e-3)
+      take an exact path (CylinderContact.C), used by bodyPlane and by
+      bodyBody when both bodies are cylinders:
+      * plane: closed-form depth h|u.n| + r|n - (u.n)u| - distance, and
+        the contact point at the centroid of the overlap volume (the part
+        of the cylinder beyond the plane: whole discs near a face plus
+        circular-segment sections, 8-point Gauss in the axial coordinate),
+        so a lying cylinder is loaded at the middle of its contact line
+        and a standing one at its face centre whatever the round-off in
+        the orientation, and the point moves continuously with tilt.
+      * cylinder pair: the same depth function delta(n) with the
+        cylinders' closed-form support functions, minimised by strata.
+        delta is smooth except where n is an axis (face: cone point) or
+        perpendicular to one (side: ridge), so the minimum is one of
+        (i) n = an axis (face contact), n = u_A x u_B (crossed sides);
+        (ii) a minimum along a great circle perpendicular to an axis
+        (side against a rim, parallel sides; 1-D Newton); (iii) a smooth
+        minimum (rim against rim; 2-D Newton with the analytic Hessian).
+        Candidates (i), the warm-start normal and the centre line are
+        tried first; a candidate that passes its exact optimality test
+        (its subgradient contains zero) ends the search, else (ii) and
+        then (iii) refine the best one. A stale warm-start normal can
+        therefore no longer stop the descent at a kink.
+        Contact point: for a face contact the overlap-volume centroid of
+        the other cylinder against the face plane (clamped onto the face);
+        for side against side the middle of the overlap of the two
+        generators around their crossing; otherwise the midpoint of the
+        two deepest points (as the generic path).
 
 Usage
     superDEM::BodyPose A(shapeA, xA, RA), B(shapeB, xB, RB);
@@ -111,10 +139,14 @@ struct NarrowPhaseSettings
     int maxIterations;
     //- Shapes with min(eps1, eps2) below this use the flat-contact centroid
     double blockyThreshold;
+    //- Exact cylinder path for Superquadric::isCylinder() shapes (false:
+    //  the generic superquadric path, e.g. for comparisons)
+    bool exactCylinders;
 
     NarrowPhaseSettings()
     :
-        tolerance(1e-9), maxIterations(40), blockyThreshold(0.7)
+        tolerance(1e-9), maxIterations(40), blockyThreshold(0.7),
+        exactCylinders(true)
     {}
 };
 
@@ -129,7 +161,8 @@ ContactGeometry sphereSphere
 //- Sphere and plane (exact)
 ContactGeometry spherePlane(const Eigen::Vector3d& x, double r, const PlaneWall& w);
 
-//- Any superquadric and a plane (exact depth via the support function)
+//- Any superquadric and a plane (exact depth via the support function;
+//  cylinders go to cylinderPlane)
 ContactGeometry bodyPlane
 (
     const BodyPose& A,
@@ -141,7 +174,22 @@ ContactGeometry bodyPlane
 //  h_A(n) + h_B(-n); its minimum over n is the penetration depth
 double projectedOverlap(const BodyPose& A, const BodyPose& B, const Eigen::Vector3d& n);
 
-//- Two superquadrics (sphere-sphere fast path), optionally warm-started
+//- Cylinder (A.shape->isCylinder()) and plane: exact depth, overlap-volume
+//  centroid as the contact point
+ContactGeometry cylinderPlane(const BodyPose& A, const PlaneWall& w);
+
+//- Two cylinders (both isCylinder()): exact depth and normal by strata,
+//  optionally warm-started
+ContactGeometry cylinderCylinder
+(
+    const BodyPose& A,
+    const BodyPose& B,
+    const Eigen::Vector3d* warmNormal = nullptr,
+    const NarrowPhaseSettings& s = NarrowPhaseSettings()
+);
+
+//- Two superquadrics (sphere-sphere and cylinder-cylinder fast paths),
+//  optionally warm-started
 ContactGeometry bodyBody
 (
     const BodyPose& A,

@@ -85,6 +85,23 @@ public:
         //- True for eps1 == eps2 == 1 (ellipsoid fast paths)
         bool isEllipsoid() const { return ellipsoid_; }
 
+        //- Largest eps1 for which a circular (a == b, eps2 == 1) shape is
+        //  treated as a true cylinder with flat ends by the contact
+        //  detection. The superquadric's rim is rounded off by
+        //  a (1 - 2^(-eps1/2)) ~ 0.35 eps1 a: 3.5e-4 a at this limit,
+        //  1e-7 m for the bed cylinders (eps1 = 1e-4, a = 3 mm), against
+        //  overlaps of 1e-6 m and more. Volume and inertia stay the
+        //  superquadric's closed forms (the IBM side sees the same body);
+        //  they differ from the cylinder's by < 1e-3 relative here.
+        static double cylinderEps1Limit() { return 1e-3; }
+
+        //- True for a == b, eps2 == 1 and eps1 <= cylinderEps1Limit():
+        //  contacts use the exact cylinder (radius a, half-length c)
+        bool isCylinder() const
+        {
+            return a_ == b_ && eps2_ == 1.0 && eps1_ <= cylinderEps1Limit();
+        }
+
 
     // Implicit function (all arguments in the body frame)
 

@@ -1,0 +1,719 @@
+// Exact contact detection for cylinders (see NarrowPhase.H for the method).
+//
+// Notation: a cylinder has centre x, unit axis u (body z in the world),
+// radius r and half-length l. Its centred support function along a unit n
+// is h(n) = l |u.n| + r |n - (u.n) u|, attained at
+//     sigma(n) = l sgn(u.n) u + r m,   m = (n - (u.n) u)/|n - (u.n) u|.
+// For a pair (n from A to B, d = x_B - x_A) the projected overlap is
+//     delta(n) = h_A(n) + h_B(n) - n.d        (h_B(-n) = h_B(n))
+// with gradient G = sigma_A(n) + sigma_B(n) - d (= s_A(n) - s_B(-n)).
+
+#include "superDEM/NarrowPhase.H"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace superDEM
+{
+
+namespace
+{
+
+constexpr double pi = 3.14159265358979323846;
+
+//- Directions closer than this (in radians) to an axis, or to the plane
+//  perpendicular to it, are on a face / side of the support function
+constexpr double kinkTolerance = 1e-9;
+
+struct Cylinder
+{
+    Eigen::Vector3d centre;
+    Eigen::Vector3d axis;
+    double radius;
+    double halfLength;
+
+    explicit Cylinder(const BodyPose& P)
+    :
+        centre(P.position),
+        axis(P.rotation.col(2)),
+        radius(P.shape->a()),
+        halfLength(P.shape->c())
+    {}
+};
+
+inline double signOf(double x) { return x < 0.0 ? -1.0 : 1.0; }
+
+
+// * * * * * * * * * * * * * * * * Plane * * * * * * * * * * * * * * * * * //
+
+//- 8-point Gauss-Legendre rule on [-1, 1]
+const double gaussNode[8] =
+{
+    -0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
+     0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363
+};
+const double gaussWeight[8] =
+{
+    0.1012285362903763, 0.2223810344533745, 0.3137066458778873, 0.3626837833783620,
+    0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763
+};
+
+//- Circular segment of a disc of radius r cut at relative sagitta
+//  q = sagitta/r in [0, 2]: area, and first moment about the disc centre
+//  along the segment's axis (stable for small q)
+inline void circularSegment(double r, double q, double& area, double& moment)
+{
+    q = std::min(2.0, std::max(0.0, q));
+    const double alpha = 2.0*std::asin(std::sqrt(0.5*q));   // half-angle
+    const double x = 2.0*alpha;
+    // alpha - sin(alpha) cos(alpha) = (x - sin x)/2, by series when small
+    double xMinusSin;
+    if (x < 1e-2)
+    {
+        const double x2 = x*x;
+        xMinusSin = x*x2*(1.0/6.0 - x2*(1.0/120.0 - x2/5040.0));
+    }
+    else
+    {
+        xMinusSin = x - std::sin(x);
+    }
+    area = 0.5*r*r*xMinusSin;
+    const double sa = std::sin(alpha);
+    moment = (2.0/3.0)*r*r*r*sa*sa*sa;
+}
+
+
+//- Centroid of the part of cylinder C beyond the plane (signed distance
+//  < 0; normal nw into the domain). Returns false if that part is empty.
+//  The section at axial coordinate t is a whole disc, a circular segment
+//  or empty; the lowest point of the section lies e(t) = r s - dist -
+//  (u.nw) t below the plane, s = |nw - (u.nw) u|.
+bool overlapCentroid
+(
+    const Cylinder& C,
+    const Eigen::Vector3d& nw,
+    double dist,
+    Eigen::Vector3d& centroid
+)
+{
+    const double r = C.radius, l = C.halfLength;
+    const double c = C.axis.dot(nw);
+    const Eigen::Vector3d radial = nw - c*C.axis;
+    const double s = radial.norm();
+    // Downhill direction perpendicular to the axis
+    const Eigen::Vector3d down =
+        s > 0.0 ? Eigen::Vector3d(-radial/s) : C.axis.unitOrthogonal();
+
+    // Work in tt = sgn(c) t, so that e decreases with tt
+    const double cAbs = std::abs(c);
+    const double e0 = r*s - dist;
+    // Axial coordinate tt beyond which e(tt) < E (clamped to [-l, l])
+    auto limit = [&](double E)
+    {
+        const double num = e0 - E;
+        double t;
+        if (cAbs > 0.0) t = num/cAbs;
+        else t = num >= 0.0 ? l : -l;
+        return std::min(l, std::max(-l, t));
+    };
+    const double tFull = limit(2.0*r*s);   // whole discs for tt < tFull
+    const double tPen = limit(0.0);        // penetrating sections tt < tPen
+    // (for s = 0, a standing cylinder, tFull = tPen: whole discs only)
+    const double fullLength = tFull + l;
+
+    double V = 0.0, Mt = 0.0, Mw = 0.0;
+    if (fullLength > 0.0)
+    {
+        const double area = pi*r*r;
+        V += area*fullLength;
+        Mt += area*fullLength*0.5*(tFull - l);
+    }
+    const double t0 = tFull, t1 = tPen;
+    if (t1 > t0 && s > 0.0)
+    {
+        const double half = 0.5*(t1 - t0), mid = 0.5*(t1 + t0);
+        for (int k = 0; k < 8; ++k)
+        {
+            const double t = mid + half*gaussNode[k];
+            const double q = (e0 - cAbs*t)/(s*r);
+            double area, moment;
+            circularSegment(r, q, area, moment);
+            const double wk = half*gaussWeight[k];
+            V += wk*area;
+            Mt += wk*area*t;
+            Mw += wk*moment;
+        }
+    }
+    if (!(V > 0.0)) return false;
+    const double sgn = signOf(c);
+    centroid = C.centre + (sgn*Mt/V)*C.axis + (Mw/V)*down;
+    return true;
+}
+
+
+// * * * * * * * * * * * * * * * Cylinder pair * * * * * * * * * * * * * * //
+
+//- The depth function of a cylinder pair and its derivatives
+class PairDepth
+{
+public:
+
+    PairDepth(const Cylinder& A, const Cylinder& B)
+    :
+        A_(A), B_(B), d_(B.centre - A.centre)
+    {}
+
+    const Eigen::Vector3d& centreLine() const { return d_; }
+
+    //- delta(n) for unit n
+    double value(const Eigen::Vector3d& n) const
+    {
+        return side(A_, n) + side(B_, n) - n.dot(d_);
+    }
+
+    //- delta(n) and its gradient G (n unit). The value is summed from the
+    //  support functions, not n.G: next to a face direction the radial
+    //  unit vector is round-off, and so is n.G.
+    double value(const Eigen::Vector3d& n, Eigen::Vector3d& G) const
+    {
+        G = support(A_, n) + support(B_, n) - d_;
+        return value(n);
+    }
+
+    //- Curvature part J of the Hessian (derivative of the support points)
+    Eigen::Matrix3d curvature(const Eigen::Vector3d& n) const
+    {
+        return rimCurvature(A_, n) + rimCurvature(B_, n);
+    }
+
+    //- Centred support of C along n (n need not be unit)
+    static Eigen::Vector3d support(const Cylinder& C, const Eigen::Vector3d& n)
+    {
+        const double an = C.axis.dot(n);
+        const Eigen::Vector3d radial = n - an*C.axis;
+        const double rn = radial.norm();
+        Eigen::Vector3d s = (an < 0.0 ? -C.halfLength : C.halfLength)*C.axis;
+        // Along the axis (to round-off) the face centre, a valid support
+        // point; the rim direction would be noise
+        if (rn > 1e-12*n.norm()) s += (C.radius/rn)*radial;
+        return s;
+    }
+
+private:
+
+    static double side(const Cylinder& C, const Eigen::Vector3d& n)
+    {
+        const double an = C.axis.dot(n);
+        return C.halfLength*std::abs(an) + C.radius*(n - an*C.axis).norm();
+    }
+
+    //- d sigma / dn of the rim part: (r/rho)(P_u - m m^T)
+    static Eigen::Matrix3d rimCurvature(const Cylinder& C, const Eigen::Vector3d& n)
+    {
+        const double an = C.axis.dot(n);
+        const Eigen::Vector3d radial = n - an*C.axis;
+        const double rho = radial.norm();
+        if (!(rho > kinkTolerance)) return Eigen::Matrix3d::Zero();
+        const Eigen::Vector3d m = radial/rho;
+        return (C.radius/rho)*
+        (
+            Eigen::Matrix3d::Identity() - C.axis*C.axis.transpose() - m*m.transpose()
+        );
+    }
+
+    const Cylinder& A_;
+    const Cylinder& B_;
+    const Eigen::Vector3d d_;
+};
+
+
+//- Where a normal lies on the strata of delta
+enum class Stratum { faceA, faceB, cross, sideA, sideB, smooth };
+
+struct Candidate
+{
+    Eigen::Vector3d normal;
+    double depth;
+    Stratum stratum;
+};
+
+
+//- Distance from the origin to the segment [p - q, p + q]
+inline double segmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& q)
+{
+    const double qq = q.squaredNorm();
+    const double t = qq > 0.0 ? std::max(-1.0, std::min(1.0, -p.dot(q)/qq)) : 0.0;
+    return (p + t*q).norm();
+}
+
+
+//- The sub-gradient part of cylinder O at n that is free on a kink: the
+//  axial half-segment (O's side is along n) and the radial disc radius
+//  (O's face is along n)
+inline void supportSet
+(
+    const Cylinder& O,
+    const Eigen::Vector3d& n,
+    Eigen::Vector3d& fixedPart,
+    Eigen::Vector3d& axialFree,
+    double& radialFree
+)
+{
+    const double an = O.axis.dot(n);
+    const Eigen::Vector3d radial = n - an*O.axis;
+    const double rho = radial.norm();
+    fixedPart.setZero();
+    axialFree.setZero();
+    radialFree = 0.0;
+    if (std::abs(an) > kinkTolerance) fixedPart += signOf(an)*O.halfLength*O.axis;
+    else axialFree = O.halfLength*O.axis;
+    if (rho > kinkTolerance) fixedPart += (O.radius/rho)*radial;
+    else radialFree = O.radius;
+}
+
+
+//- True if n (on a face or a side of cylinder P, as the stratum says) is
+//  a minimum of delta: zero lies in the sub-gradient, i.e. the other
+//  body's deepest set reaches over P's face disc / generator
+bool optimal
+(
+    const Cylinder& A,
+    const Cylinder& B,
+    const Eigen::Vector3d& d,
+    const Candidate& k,
+    double gradTol
+)
+{
+    const double slack = 1e-12*(A.radius + A.halfLength + B.radius + B.halfLength);
+    const Eigen::Vector3d& n = k.normal;
+    Stratum stratum = k.stratum;
+    if (stratum == Stratum::cross && std::abs(A.axis.dot(B.axis)) >= 1.0 - 1e-12)
+    {
+        // parallel axes: the two side circles coincide
+        stratum = Stratum::sideA;
+    }
+    if (stratum == Stratum::cross)
+    {
+        // G = sA u + sB v + (rA + rB) n - d: solve the tangential part
+        // for (sA, sB) and require |sA| <= lA, |sB| <= lB
+        const Eigen::Vector3d t = d - n.dot(d)*n;
+        const double uv = A.axis.dot(B.axis);
+        const double det = 1.0 - uv*uv;
+        if (!(det > 1e-12)) return false;
+        const double tu = t.dot(A.axis), tv = t.dot(B.axis);
+        const double sA = (tu - uv*tv)/det, sB = (tv - uv*tu)/det;
+        return std::abs(sA) <= A.halfLength + slack && std::abs(sB) <= B.halfLength + slack;
+    }
+    if (stratum == Stratum::smooth) return false;
+    const bool onA = (stratum == Stratum::faceA || stratum == Stratum::sideA);
+    const Cylinder& P = onA ? A : B;
+    const Cylinder& O = onA ? B : A;
+    Eigen::Vector3d fixedPart, axialFree;
+    double radialFree;
+    supportSet(O, n, fixedPart, axialFree, radialFree);
+    const Eigen::Vector3d rest = fixedPart - d;
+    if (stratum == Stratum::faceA || stratum == Stratum::faceB)
+    {
+        // P's face disc (radius r_P) must contain the tangential part of
+        // the other's deepest set (a point, a segment or a disc)
+        const Eigen::Vector3d p = rest - n.dot(rest)*n;
+        const Eigen::Vector3d q = axialFree - n.dot(axialFree)*n;
+        return segmentDistance(p, q) <= P.radius + radialFree + slack;
+    }
+    // Stationary along the circle: the derivative along tau = u_P x n
+    // vanishes (up to the other's free face disc) ...
+    const Eigen::Vector3d tau = P.axis.cross(n);
+    if (std::abs(tau.dot(rest)) > radialFree + gradTol) return false;
+    // ... and P's generator (axial half-length l_P) reaches the other's set
+    const double p = P.axis.dot(rest);
+    const double q = std::abs(P.axis.dot(axialFree)) + radialFree*std::sqrt(
+        std::max(0.0, 1.0 - std::pow(P.axis.dot(O.axis), 2)));
+    return std::max(0.0, std::abs(p) - q) <= P.halfLength + slack;
+}
+
+
+//- Minimise delta along the great circle perpendicular to pole (1-D
+//  Newton with a safeguard), starting at the projection of n0
+bool circleMinimum
+(
+    const PairDepth& D,
+    const Eigen::Vector3d& pole,
+    const Eigen::Vector3d& n0,
+    double gradTol,
+    int maxIterations,
+    Candidate& out,
+    int& iterations
+)
+{
+    Eigen::Vector3d n = n0 - pole.dot(n0)*pole;
+    const double len = n.norm();
+    if (!(len > 1e-9)) return false;
+    n /= len;
+    Eigen::Vector3d G;
+    double f = D.value(n, G);
+    for (int it = 0; it < maxIterations; ++it)
+    {
+        ++iterations;
+        const Eigen::Vector3d tau = pole.cross(n);
+        const double f1 = tau.dot(G);
+        if (std::abs(f1) <= gradTol) break;
+        const double f2 = tau.dot(D.curvature(n)*tau) - f;
+        double step = f2 > 1e-6*std::abs(f1) ? -f1/f2 : -signOf(f1)*0.1;
+        step = std::max(-0.3, std::min(0.3, step));
+        bool accepted = false;
+        for (int ls = 0; ls < 8; ++ls)
+        {
+            const Eigen::Vector3d m = (std::cos(step)*n + std::sin(step)*tau).normalized();
+            Eigen::Vector3d Gm;
+            const double fm = D.value(m, Gm);
+            if (fm < f)
+            {
+                n = m; G = Gm; f = fm; accepted = true;
+                break;
+            }
+            step *= 0.5;
+        }
+        if (!accepted) break;
+    }
+    out.normal = n;
+    out.depth = f;
+    return true;
+}
+
+
+//- Minimise delta over the sphere from n (damped Newton in the tangent
+//  plane, analytic Hessian, Armijo line search)
+void smoothMinimum
+(
+    const PairDepth& D,
+    double gradTol,
+    double size,
+    int maxIterations,
+    Candidate& best,
+    int& iterations
+)
+{
+    Eigen::Vector3d n = best.normal, G;
+    double f = D.value(n, G);
+    {
+        // A start on a kink (face, side) that is not optimal: the descent
+        // leaves it into a cone of directions, where the curvature of the
+        // nearby rim is still large. Probe 16 directions at two distances
+        // and start from the best.
+        const Eigen::Vector3d t1 = n.unitOrthogonal(), t2 = n.cross(t1);
+        const Eigen::Vector3d n0 = n;
+        for (double eps : {3e-3, 3e-2})
+        {
+            for (int k = 0; k < 8; ++k)
+            {
+                const double phi = 0.25*pi*k;
+                const Eigen::Vector3d m =
+                    (n0 + eps*(std::cos(phi)*t1 + std::sin(phi)*t2)).normalized();
+                Eigen::Vector3d Gm;
+                const double fm = D.value(m, Gm);
+                if (fm < f) { n = m; G = Gm; f = fm; }
+            }
+        }
+    }
+    for (int it = 0; it < maxIterations; ++it)
+    {
+        ++iterations;
+        const Eigen::Vector3d t1 = n.unitOrthogonal();
+        const Eigen::Vector3d t2 = n.cross(t1);
+        const Eigen::Vector2d grad(t1.dot(G), t2.dot(G));
+        if (grad.norm() <= gradTol) break;
+        const Eigen::Matrix3d J = D.curvature(n);
+        Eigen::Matrix2d H;
+        H << t1.dot(J*t1) - f, t1.dot(J*t2),
+             t2.dot(J*t1), t2.dot(J*t2) - f;
+        // Shift to positive definite (flat directions of a face or side)
+        const double tr = 0.5*(H(0, 0) + H(1, 1));
+        const double dif = 0.5*(H(0, 0) - H(1, 1));
+        const double lMin = tr - std::sqrt(dif*dif + H(0, 1)*H(0, 1));
+        const double floorH = 1e-3*size;
+        if (lMin < floorH) H += (floorH - lMin)*Eigen::Matrix2d::Identity();
+        Eigen::Vector2d step = -H.ldlt().solve(grad);
+        if (!step.allFinite()) step = -grad/size;
+        if (step.norm() > 0.3) step *= 0.3/step.norm();
+        const double slope = grad.dot(step);
+        double alpha = 1.0;
+        bool accepted = false;
+        for (int ls = 0; ls < 8; ++ls)
+        {
+            const Eigen::Vector3d m = (n + alpha*(step(0)*t1 + step(1)*t2)).normalized();
+            Eigen::Vector3d Gm;
+            const double fm = D.value(m, Gm);
+            if (fm <= f + 1e-4*alpha*slope)
+            {
+                n = m; G = Gm; f = fm; accepted = true;
+                break;
+            }
+            alpha *= 0.5;
+        }
+        if (!accepted) break;
+        if (f < 0.0) break;   // separating axis
+    }
+    if (f < best.depth)
+    {
+        best.normal = n;
+        best.depth = f;
+        best.stratum = Stratum::smooth;
+    }
+}
+
+
+//- Stratum of a normal n for the pair
+Stratum classify(const Cylinder& A, const Cylinder& B, const Eigen::Vector3d& n)
+{
+    const double au = A.axis.dot(n), bv = B.axis.dot(n);
+    const bool faceA = (n - au*A.axis).norm() <= kinkTolerance;
+    const bool faceB = (n - bv*B.axis).norm() <= kinkTolerance;
+    const bool sideA = std::abs(au) <= kinkTolerance;
+    const bool sideB = std::abs(bv) <= kinkTolerance;
+    if (faceA) return Stratum::faceA;
+    if (faceB) return Stratum::faceB;
+    if (sideA && sideB) return Stratum::cross;
+    if (sideA) return Stratum::sideA;
+    if (sideB) return Stratum::sideB;
+    return Stratum::smooth;
+}
+
+
+//- Contact point on a face of P (normal np out of P's face, towards O):
+//  overlap-volume centroid of O against the face plane, clamped onto the
+//  face disc
+Eigen::Vector3d faceContactPoint
+(
+    const Cylinder& P,
+    const Cylinder& O,
+    const Eigen::Vector3d& np,
+    double depth
+)
+{
+    const Eigen::Vector3d faceCentre =
+        P.centre + signOf(P.axis.dot(np))*P.halfLength*P.axis;
+    Eigen::Vector3d c;
+    if (!overlapCentroid(O, np, np.dot(O.centre - faceCentre), c))
+    {
+        c = O.centre - PairDepth::support(O, np);
+    }
+    Eigen::Vector3d q = c - faceCentre;
+    q -= np.dot(q)*np;
+    const double qn = q.norm();
+    if (qn > P.radius) q *= P.radius/qn;
+    (void)depth;
+    return faceCentre + q;
+}
+
+
+//- Axial interval [lo, hi] of the generator of A covered by B's
+//  generator, both along unit n's sides, around their crossing: the
+//  middle of the overlap of the two segments, restricted to where the
+//  crossing bodies still overlap (a half-width sqrt(2 depth r)/sin of the
+//  crossing angle about the crossing, all of it when parallel)
+Eigen::Vector3d sideContactPoint
+(
+    const Cylinder& A,
+    const Cylinder& B,
+    const Eigen::Vector3d& n,
+    double depth
+)
+{
+    const Eigen::Vector3d pA = A.centre + A.radius*n;     // A's generator centre
+    const Eigen::Vector3d pB = B.centre - B.radius*n;     // B's generator centre
+    const Eigen::Vector3d& u = A.axis;
+    const double uv = u.dot(B.axis);
+    const Eigen::Vector3d w = pB - pA;
+    // B's generator in A's axial coordinate
+    const double mid = u.dot(w), halfB = B.halfLength*std::abs(uv);
+    double lo = std::max(-A.halfLength, mid - halfB);
+    double hi = std::min(A.halfLength, mid + halfB);
+    const double sin2 = std::max(0.0, 1.0 - uv*uv);
+    if (sin2 > 0.0)
+    {
+        // crossing of the two lines projected along n, in A's coordinate
+        const double wv = w.dot(B.axis);
+        const double tCross = (u.dot(w) - uv*wv)/sin2;
+        const double reach = std::sqrt(2.0*std::max(depth, 0.0)*std::min(A.radius, B.radius)/sin2);
+        lo = std::max(lo, tCross - reach);
+        hi = std::min(hi, tCross + reach);
+    }
+    const double t = std::max(-A.halfLength, std::min(A.halfLength, 0.5*(lo + hi)));
+    return pA + t*u;
+}
+
+} // anonymous namespace
+
+
+ContactGeometry cylinderPlane(const BodyPose& P, const PlaneWall& w)
+{
+    const Cylinder C(P);
+    const Eigen::Vector3d& nw = w.normal;
+    const double c = C.axis.dot(nw);
+    const Eigen::Vector3d radial = nw - c*C.axis;
+    const double s = radial.norm();
+    const double dist = w.signedDistance(C.centre);
+
+    ContactGeometry g;
+    g.normal = -nw;
+    g.overlap = C.halfLength*std::abs(c) + C.radius*s - dist;
+    g.touching = g.overlap > 0.0;
+    Eigen::Vector3d p = C.centre - signOf(c)*C.halfLength*C.axis;
+    if (s > 0.0) p -= (C.radius/s)*radial;
+    if (g.touching)
+    {
+        Eigen::Vector3d centroid;
+        if (overlapCentroid(C, nw, dist, centroid)) p = centroid;
+    }
+    // Half-way into the overlap layer
+    g.point = p + (w.signedDistance(p) + 0.5*g.overlap)*g.normal;
+    return g;
+}
+
+
+ContactGeometry cylinderCylinder
+(
+    const BodyPose& PA,
+    const BodyPose& PB,
+    const Eigen::Vector3d* warmNormal,
+    const NarrowPhaseSettings& settings
+)
+{
+    const Cylinder A(PA), B(PB);
+    const PairDepth D(A, B);
+    const Eigen::Vector3d& d = D.centreLine();
+    const double size = PA.shape->boundingRadius() + PB.shape->boundingRadius();
+    const double gradTol = settings.tolerance*size;
+
+    ContactGeometry g;
+    Candidate best;
+    best.depth = std::numeric_limits<double>::max();
+    best.normal = Eigen::Vector3d::UnitZ();
+    best.stratum = Stratum::smooth;
+    int iterations = 0;
+
+    auto consider = [&](Eigen::Vector3d n, Stratum st, bool orient)
+    {
+        const double len = n.norm();
+        if (!(len > 0.0)) return;
+        n /= len;
+        if (orient && n.dot(d) < 0.0) n = -n;
+        const double f = D.value(n);
+        if (f < best.depth) { best.normal = n; best.depth = f; best.stratum = st; }
+    };
+    auto separated = [&]()
+    {
+        g.touching = false;
+        g.normal = best.normal;
+        g.overlap = best.depth;
+        g.iterations = iterations;
+        g.converged = true;
+        return g;
+    };
+
+    // ---- (i) faces, crossed sides, the centre line, the warm start
+    consider(A.axis, Stratum::faceA, true);
+    consider(B.axis, Stratum::faceB, true);
+    const Eigen::Vector3d cross = A.axis.cross(B.axis);
+    const bool parallel = cross.norm() <= kinkTolerance;
+    if (!parallel) consider(cross, Stratum::cross, true);
+    consider(d - A.axis.dot(d)*A.axis, Stratum::sideA, false);
+    if (!parallel) consider(d - B.axis.dot(d)*B.axis, Stratum::sideB, false);
+    consider(d, Stratum::smooth, false);
+    if (warmNormal) consider(*warmNormal, classify(A, B, warmNormal->normalized()), false);
+    if (best.depth < 0.0) return separated();
+    bool done = optimal(A, B, d, best, gradTol);
+
+    // ---- (ii) sides: minimise along the circles perpendicular to the axes
+    if (!done)
+    {
+        const Eigen::Vector3d start = best.normal;
+        Candidate k;
+        for (int which = 0; which < (parallel ? 1 : 2); ++which)
+        {
+            const Eigen::Vector3d& pole = which == 0 ? A.axis : B.axis;
+            k.stratum = which == 0 ? Stratum::sideA : Stratum::sideB;
+            if
+            (
+                circleMinimum(D, pole, start, gradTol, settings.maxIterations, k, iterations)
+             || circleMinimum(D, pole, d, gradTol, settings.maxIterations, k, iterations)
+            )
+            {
+                if (k.depth < best.depth) best = k;
+            }
+        }
+        // a side minimum may sit on the crossing of the two circles
+        if (best.stratum != Stratum::smooth && !parallel)
+        {
+            best.stratum = classify(A, B, best.normal);
+        }
+        if (best.depth < 0.0) return separated();
+        done = optimal(A, B, d, best, gradTol);
+    }
+
+    // ---- (iii) rim against rim: smooth minimum
+    g.converged = true;
+    if (!done)
+    {
+        smoothMinimum(D, gradTol, size, settings.maxIterations, best, iterations);
+        if (best.depth < 0.0) return separated();
+        if (best.stratum == Stratum::smooth)
+        {
+            Eigen::Vector3d G;
+            D.value(best.normal, G);
+            const Eigen::Vector3d Gt = G - best.normal.dot(G)*best.normal;
+            g.converged = Gt.norm() <= 1e3*gradTol;
+        }
+    }
+
+    const Eigen::Vector3d& n = best.normal;
+    g.normal = n;
+    g.overlap = best.depth;
+    g.touching = g.overlap > 0.0;
+    g.iterations = iterations;
+
+    // ---- contact point, then onto the mid-plane of the overlap layer
+    const Eigen::Vector3d sA = A.centre + PairDepth::support(A, n);
+    const Eigen::Vector3d sB = B.centre - PairDepth::support(B, n);
+    Eigen::Vector3d p;
+    switch (classify(A, B, n))
+    {
+        case Stratum::faceA:
+            if (classify(B, A, -n) == Stratum::faceA)
+            {
+                // face on face: middle of the overlap of the two discs
+                // along their centre line
+                Eigen::Vector3d e = d - n.dot(d)*n;
+                const double en = e.norm();
+                if (en > 0.0) e /= en;
+                const double lo = std::max(-A.radius, en - B.radius);
+                const double hi = std::min(A.radius, en + B.radius);
+                p = A.centre + 0.5*(lo + hi)*e;
+            }
+            else
+            {
+                p = faceContactPoint(A, B, n, g.overlap);
+            }
+            break;
+        case Stratum::faceB:
+            p = faceContactPoint(B, A, -n, g.overlap);
+            break;
+        case Stratum::cross:
+            p = sideContactPoint(A, B, n, g.overlap);
+            break;
+        case Stratum::sideA:
+            p = parallel ? sideContactPoint(A, B, n, g.overlap) : sB;
+            break;
+        case Stratum::sideB:
+            p = sA;
+            break;
+        default:
+            p = 0.5*(sA + sB);
+            break;
+    }
+    g.point = p + (0.5*n.dot(sA + sB) - n.dot(p))*n;
+    return g;
+}
+
+} // End namespace superDEM

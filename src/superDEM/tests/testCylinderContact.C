@@ -1,0 +1,539 @@
+// Exact cylinder contacts (Superquadric::isCylinder, CylinderContact.C):
+// analytic depths, normals and contact points against a plane and between
+// two cylinders, the two faults of the generic path on cylinders (stale
+// warm start at a flat contact, round-off in a lying cylinder's
+// orientation), agreement with a brute-force minimum and with the generic
+// superquadric path where that one is accurate.
+
+#include "superDEM/NarrowPhase.H"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+#include <algorithm>
+#include <random>
+#include <utility>
+#include <vector>
+
+using namespace superDEM;
+using Eigen::Vector3d;
+using Eigen::Matrix3d;
+
+namespace
+{
+
+// The bed's cylinder: d = 6.1 mm, L = 6.2 mm, eps1 = 1e-4
+const double r = 3.05e-3, l = 3.1e-3;
+const double pi = 3.14159265358979323846;
+
+Superquadric bedCylinder() { return Superquadric(r, r, l, 1e-4, 1.0); }
+
+//- Body z -> world x, exact entries
+Matrix3d axisToX()
+{
+    Matrix3d R;
+    R << 0, 0, 1,
+         0, 1, 0,
+        -1, 0, 0;
+    return R;
+}
+
+//- Body z -> world y, exact entries
+Matrix3d axisToY()
+{
+    Matrix3d R;
+    R << 1, 0, 0,
+         0, 0, 1,
+         0, -1, 0;
+    return R;
+}
+
+//- Closed-form centred support function of a cylinder
+double cylinderSupport(const BodyPose& P, const Vector3d& n)
+{
+    const Vector3d u = P.rotation.col(2);
+    const double an = u.dot(n);
+    return P.shape->c()*std::abs(an) + P.shape->a()*(n - an*u).norm();
+}
+
+//- Projected overlap of two cylinders along unit n
+double depthAlong(const BodyPose& A, const BodyPose& B, const Vector3d& n)
+{
+    return cylinderSupport(A, n) + cylinderSupport(B, n) - n.dot(B.position - A.position);
+}
+
+//- Minimum of the depth function along the great circle perpendicular
+//  to pole: 20 000 samples, then golden-section refinement of the best
+double circleBruteForce(const BodyPose& A, const BodyPose& B, const Vector3d& pole, Vector3d& best)
+{
+    const Vector3d e1 = pole.unitOrthogonal(), e2 = pole.cross(e1);
+    auto at = [&](double t) { return Vector3d(std::cos(t)*e1 + std::sin(t)*e2); };
+    const int n = 20000;
+    double tBest = 0.0, fBest = 1e300;
+    for (int k = 0; k < n; ++k)
+    {
+        const double t = 2*pi*k/n, f = depthAlong(A, B, at(t));
+        if (f < fBest) { fBest = f; tBest = t; }
+    }
+    double lo = tBest - 2*pi/n, hi = tBest + 2*pi/n;
+    const double g = 0.5*(std::sqrt(5.0) - 1);
+    for (int k = 0; k < 100; ++k)
+    {
+        const double a = hi - g*(hi - lo), b = lo + g*(hi - lo);
+        (depthAlong(A, B, at(a)) < depthAlong(A, B, at(b)) ? hi : lo) = (depthAlong(A, B, at(a)) < depthAlong(A, B, at(b)) ? b : a);
+    }
+    best = at(0.5*(lo + hi));
+    return std::min(fBest, depthAlong(A, B, best));
+}
+
+
+//- Penetration depth by brute force, independent of the method under
+//  test: the exact axis and crossed-axis directions, dense sampling of the
+//  two great circles perpendicular to the axes (where the depth function
+//  has its ridges), and 50 000 random directions refined by a random
+//  search with a shrinking radius around the 8 best (the smooth part)
+double bruteForceDepth(const BodyPose& A, const BodyPose& B, Vector3d& bestNormal)
+{
+    const Vector3d uA = A.rotation.col(2), uB = B.rotation.col(2);
+    double best = 1e300;
+    auto take = [&](const Vector3d& n, double f) { if (f < best) { best = f; bestNormal = n; } };
+    std::vector<Vector3d> axes = {uA, -uA, uB, -uB};
+    if (uA.cross(uB).norm() > 1e-9)
+    {
+        axes.push_back(uA.cross(uB).normalized());
+        axes.push_back(-uA.cross(uB).normalized());
+    }
+    for (const Vector3d& n : axes) take(n, depthAlong(A, B, n));
+    for (const Vector3d& pole : {uA, uB})
+    {
+        Vector3d n;
+        const double f = circleBruteForce(A, B, pole, n);
+        take(n, f);
+    }
+
+    std::mt19937_64 gen(7);
+    std::normal_distribution<double> N(0.0, 1.0);
+    std::vector<std::pair<double, Vector3d> > seeds;
+    for (int k = 0; k < 50000; ++k)
+    {
+        const Vector3d n = Vector3d(N(gen), N(gen), N(gen)).normalized();
+        seeds.push_back(std::make_pair(depthAlong(A, B, n), n));
+    }
+    std::partial_sort
+    (
+        seeds.begin(), seeds.begin() + 8, seeds.end(),
+        [](const std::pair<double, Vector3d>& a, const std::pair<double, Vector3d>& b)
+        { return a.first < b.first; }
+    );
+    for (int s = 0; s < 8; ++s)
+    {
+        Vector3d n = seeds[s].second;
+        double f = seeds[s].first;
+        double radius = 0.03;
+        for (int k = 0; k < 4000; ++k)
+        {
+            const Vector3d m = (n + radius*Vector3d(N(gen), N(gen), N(gen))).normalized();
+            const double fm = depthAlong(A, B, m);
+            if (fm < f) { f = fm; n = m; }
+            else radius = std::max(1e-12, 0.998*radius);
+        }
+        take(n, f);
+    }
+    return best;
+}
+
+
+//- Centroid of the part of a cylinder below z = 0, by a fine midpoint
+//  grid over the cylinder's body coordinates
+Vector3d gridCentroidBelowFloor(const BodyPose& P, int n)
+{
+    const double a = P.shape->a(), c = P.shape->c();
+    Vector3d sum = Vector3d::Zero();
+    double vol = 0.0;
+    for (int i = 0; i < n; ++i)
+    {
+        const double z = -c + (i + 0.5)*2*c/n;
+        for (int j = 0; j < n; ++j)
+        {
+            const double x = -a + (j + 0.5)*2*a/n;
+            for (int k = 0; k < n; ++k)
+            {
+                const double y = -a + (k + 0.5)*2*a/n;
+                if (x*x + y*y > a*a) continue;
+                const Vector3d X = P.position + P.rotation*Vector3d(x, y, z);
+                if (X.z() >= 0.0) continue;
+                sum += X;
+                vol += 1.0;
+            }
+        }
+    }
+    return sum/vol;
+}
+
+} // anonymous namespace
+
+
+TEST(CylinderContact, ShapeIsCylinderAndVolumeMatches)
+{
+    const Superquadric cyl = bedCylinder();
+    EXPECT_TRUE(cyl.isCylinder());
+    EXPECT_FALSE(Superquadric(r, r, l, 0.05, 1.0).isCylinder());   // the disc of testResting
+    EXPECT_FALSE(Superquadric(r, 1.01*r, l, 1e-4, 1.0).isCylinder());
+    EXPECT_FALSE(Superquadric(r, r, l, 1e-4, 0.9).isCylinder());
+    EXPECT_TRUE(Superquadric(r, r, l, Superquadric::cylinderEps1Limit(), 1.0).isCylinder());
+    // the solver keeps the superquadric's volume and inertia: within 1e-4
+    // of the true cylinder's at eps1 = 1e-4, 1e-3 at the limit
+    const double V = 2*pi*r*r*l;
+    const Vector3d I(V*(r*r/4 + l*l/3), V*(r*r/4 + l*l/3), V*r*r/2);
+    EXPECT_NEAR(cyl.volume()/V, 1.0, 1e-4);
+    EXPECT_NEAR((cyl.inertiaPerDensity().cwiseQuotient(I) - Vector3d::Ones()).cwiseAbs().maxCoeff(), 0.0, 1e-4);
+    const Superquadric edge(r, r, l, Superquadric::cylinderEps1Limit(), 1.0);
+    EXPECT_NEAR(edge.volume()/V, 1.0, 1e-3);
+    std::printf("volume/(2 pi r^2 l) - 1: eps1 = 1e-4: %.2e, eps1 = 1e-3: %.2e\n",
+                cyl.volume()/V - 1.0, edge.volume()/V - 1.0);
+}
+
+
+TEST(CylinderContact, PlaneStandingLyingTiltedAnalytic)
+{
+    const Superquadric cyl = bedCylinder();
+    const PlaneWall floor(Vector3d::Zero(), Vector3d::UnitZ());
+    const double dl = 2e-5;
+
+    // standing: depth dl, point under the axis, half-way into the overlap
+    const ContactGeometry s = bodyPlane(BodyPose(cyl, Vector3d(0.01, 0.02, l - dl)), floor);
+    ASSERT_TRUE(s.touching);
+    EXPECT_NEAR(s.overlap, dl, 1e-15);
+    EXPECT_NEAR((s.normal + Vector3d::UnitZ()).norm(), 0.0, 1e-15);
+    EXPECT_NEAR((s.point - Vector3d(0.01, 0.02, -0.5*dl)).norm(), 0.0, 1e-15);
+
+    // lying along x, rotated about its own axis by any angle: the point is
+    // under the centre whatever the rotation
+    for (double spin : {0.0, 0.3, 1.1, 2.5})
+    {
+        const Matrix3d R = axisToX()*Eigen::AngleAxisd(spin, Vector3d::UnitZ()).toRotationMatrix();
+        const ContactGeometry g = bodyPlane(BodyPose(cyl, Vector3d(0.01, 0.02, r - dl), R), floor);
+        ASSERT_TRUE(g.touching);
+        EXPECT_NEAR(g.overlap, dl, 1e-15);
+        EXPECT_NEAR((g.point - Vector3d(0.01, 0.02, -0.5*dl)).norm(), 0.0, 1e-12) << spin;
+    }
+
+    // tilted by theta from standing: depth = l cos(theta) + r sin(theta) - z
+    for (double theta : {1e-3, 0.1, 0.5, 0.9, 1.4})
+    {
+        const Matrix3d R = Eigen::AngleAxisd(theta, Vector3d::UnitY()).toRotationMatrix();
+        const double z = l*std::cos(theta) + r*std::sin(theta) - dl;
+        const BodyPose P(cyl, Vector3d(0.01, 0.02, z), R);
+        const ContactGeometry g = bodyPlane(P, floor);
+        ASSERT_TRUE(g.touching);
+        EXPECT_NEAR(g.overlap, dl, 1e-15) << theta;
+        EXPECT_NEAR(g.point.z(), -0.5*dl, 1e-15);
+        // the point is the centroid of the overlap volume: compare with a
+        // grid integration (grid step 1/400 of the size; the overlap is
+        // resolved for the large overlaps below only)
+        EXPECT_NEAR(g.point.y(), 0.02, 1e-15);
+        // low side of a tilt about +y is +x (the lowest rim point); once
+        // the depth across the face (2 r sin theta) is well above the
+        // overlap, only a small region next to the rim point is in
+        const double rimX = 0.01 + r*std::cos(theta) - l*std::sin(theta);
+        if (2*r*std::sin(theta) > 10*dl)
+        {
+            EXPECT_NEAR(g.point.x(), rimX, 2*std::sqrt(2*r*dl) + 1e-12) << theta;
+        }
+        else
+        {
+            EXPECT_GT(g.point.x(), 0.01 + 1e-9);
+            EXPECT_LT(g.point.x(), rimX);
+        }
+    }
+
+    // larger overlaps: the centroid against a grid integration of the
+    // part below the floor (standing tilted with part of the face in,
+    // tilted 45 degrees, lying tilted with one end deeper)
+    struct Case { Matrix3d R; double depth; };
+    const Case cases[] =
+    {
+        {Eigen::AngleAxisd(0.02, Vector3d::UnitY()).toRotationMatrix(), 2e-4},
+        {Eigen::AngleAxisd(0.785, Vector3d(1, 1, 0).normalized()).toRotationMatrix(), 6e-4},
+        {axisToX()*Eigen::AngleAxisd(0.03, Vector3d::UnitY()).toRotationMatrix(), 4e-4}
+    };
+    for (const Case& k : cases)
+    {
+        const Vector3d u = k.R.col(2);
+        const double reach = l*std::abs(u.z()) + r*std::sqrt(1 - u.z()*u.z());
+        const BodyPose P(cyl, Vector3d(0.01, 0.02, reach - k.depth), k.R);
+        const ContactGeometry g = bodyPlane(P, floor);
+        ASSERT_TRUE(g.touching);
+        EXPECT_NEAR(g.overlap, k.depth, 1e-15);
+        const Vector3d ref = gridCentroidBelowFloor(P, 400);
+        EXPECT_NEAR(g.point.x(), ref.x(), 2e-3*r);
+        EXPECT_NEAR(g.point.y(), ref.y(), 2e-3*r);
+    }
+
+    // separated: negative overlap = minus the gap
+    const ContactGeometry f = bodyPlane(BodyPose(cyl, Vector3d(0, 0, l + 1e-5)), floor);
+    EXPECT_FALSE(f.touching);
+    EXPECT_NEAR(f.overlap, -1e-5, 1e-15);
+}
+
+
+// Fault (b) of the generic path: a round-off axial component (1e-16) of a
+// lying cylinder's axis moved the support point to an end rim, and the
+// contact point 0.39 mm off the middle of the contact line.
+TEST(CylinderContact, LyingCylinderOrientationNoiseKeepsPointCentred)
+{
+    const Superquadric cyl = bedCylinder();
+    const PlaneWall floor(Vector3d::Zero(), Vector3d::UnitZ());
+    const Vector3d x(0.01, 0.02, r - 2e-5);
+    for (double noise : {1e-16, -1e-16, 3e-15, 1e-13})
+    {
+        // axis along y with a tiny z component
+        const Matrix3d R = Eigen::AngleAxisd(noise, Vector3d::UnitX()).toRotationMatrix()*axisToY();
+        ASSERT_NEAR(std::abs(R.col(2).z()), std::abs(std::sin(noise)), 1e-20);
+        const ContactGeometry g = bodyPlane(BodyPose(cyl, x, R), floor);
+        ASSERT_TRUE(g.touching);
+        EXPECT_NEAR(g.point.x(), x.x(), 1e-9) << noise;
+        EXPECT_NEAR(g.point.y(), x.y(), 1e-9) << noise;   // middle of the line
+        EXPECT_NEAR(g.overlap, 2e-5, 1e-15);
+    }
+}
+
+
+TEST(CylinderContact, PairAnalyticConfigurations)
+{
+    const Superquadric cyl = bedCylinder();
+    const Vector3d x0(0.01, 0.02, 0.03);
+    const double dl = 2e-5;
+
+    // coaxial stacked, face on face, with a lateral offset: normal z,
+    // point in the middle of the overlap of the two discs
+    for (double off : {0.0, 1e-3, 4e-3})
+    {
+        const BodyPose A(cyl, x0), B(cyl, x0 + Vector3d(off, 0, 2*l - dl));
+        const ContactGeometry g = bodyBody(A, B);
+        ASSERT_TRUE(g.touching);
+        EXPECT_NEAR(g.overlap, dl, 1e-15);
+        EXPECT_NEAR((g.normal - Vector3d::UnitZ()).norm(), 0.0, 1e-15);
+        EXPECT_NEAR((g.point - (x0 + Vector3d(0.5*off, 0, l - 0.5*dl))).norm(), 0.0, 1e-15) << off;
+    }
+
+    // parallel side by side, axially offset: normal along the centre line
+    // in the plane perpendicular to the axes, point in the middle of the
+    // overlapping length
+    for (double dz : {0.0, 2e-3})
+    {
+        const Vector3d off = Vector3d(2*r - dl, 0, dz);
+        const BodyPose A(cyl, x0), B(cyl, x0 + off);
+        const ContactGeometry g = bodyBody(A, B);
+        ASSERT_TRUE(g.touching);
+        EXPECT_NEAR(g.overlap, dl, 1e-15);
+        EXPECT_NEAR((g.normal - Vector3d::UnitX()).norm(), 0.0, 1e-15);
+        EXPECT_NEAR((g.point - (x0 + Vector3d(r - 0.5*dl, 0, 0.5*dz))).norm(), 0.0, 1e-15);
+    }
+    // in-plane diagonal centre line: depth 2r - |d|
+    {
+        const Vector3d dir = Vector3d(1, 2, 0).normalized();
+        const BodyPose A(cyl, x0), B(cyl, x0 + (2*r - dl)*dir);
+        const ContactGeometry g = bodyBody(A, B);
+        EXPECT_NEAR(g.overlap, dl, 1e-15);
+        EXPECT_NEAR((g.normal - dir).norm(), 0.0, 1e-12);
+    }
+
+    // crossed lying cylinders (axes x and y), B on top, crossing off the
+    // centres: normal z, depth 2r - dz, point at the crossing
+    {
+        const BodyPose A(cyl, x0, axisToX());
+        const BodyPose B(cyl, x0 + Vector3d(1.5e-3, -1e-3, 2*r - dl), axisToY());
+        const ContactGeometry g = bodyBody(A, B);
+        ASSERT_TRUE(g.touching);
+        EXPECT_NEAR(g.overlap, dl, 1e-15);
+        EXPECT_NEAR((g.normal - Vector3d::UnitZ()).norm(), 0.0, 1e-15);
+        EXPECT_NEAR((g.point - (x0 + Vector3d(1.5e-3, 0, r - 0.5*dl))).norm(), 0.0, 1e-12);
+        // skewed by 30 degrees: the same depth and normal
+        const Matrix3d skew = Eigen::AngleAxisd(0.5236, Vector3d::UnitZ()).toRotationMatrix()*axisToY();
+        const ContactGeometry h = bodyBody(A, BodyPose(cyl, B.position, skew));
+        EXPECT_NEAR(h.overlap, dl, 1e-15);
+        EXPECT_NEAR((h.normal - Vector3d::UnitZ()).norm(), 0.0, 1e-12);
+    }
+
+    // rim on face: B tilted by theta about y stands on A's top face with
+    // its lowest rim point; depth = l - (zB - l cos - r sin) relative to A
+    for (double theta : {0.05, 0.4, 1.0})
+    {
+        const Matrix3d R = Eigen::AngleAxisd(theta, Vector3d::UnitY()).toRotationMatrix();
+        const double reach = l*std::cos(theta) + r*std::sin(theta);
+        const Vector3d xB = x0 + Vector3d(-1e-3, 0.5e-3, l + reach - dl);
+        const BodyPose A(cyl, x0), B(cyl, xB, R);
+        const ContactGeometry g = bodyBody(A, B);
+        ASSERT_TRUE(g.touching);
+        EXPECT_NEAR(g.overlap, dl, 1e-15) << theta;
+        EXPECT_NEAR((g.normal - Vector3d::UnitZ()).norm(), 0.0, 1e-15);
+        // near B's lowest rim point (x: -r cos + ... on the +x side of a
+        // tilt about +y), on A's face plane shifted by -dl/2
+        const Vector3d rim = xB + R*Vector3d(r, 0, -l);
+        EXPECT_NEAR(g.point.z(), x0.z() + l - 0.5*dl, 1e-15);
+        EXPECT_LT((g.point - rim).head<2>().norm(), 2*std::sqrt(2*r*dl/std::sin(theta)));
+        // the same with the roles swapped: the normal flips
+        const ContactGeometry h = bodyBody(B, A);
+        EXPECT_NEAR(h.overlap, dl, 1e-15);
+        EXPECT_NEAR((h.normal + Vector3d::UnitZ()).norm(), 0.0, 1e-15);
+        EXPECT_NEAR((h.point - g.point).norm(), 0.0, 1e-12);
+    }
+
+    // rim on side: B tilted about y leans with its rim on A's side
+    {
+        const double theta = 0.6;
+        const Matrix3d R = Eigen::AngleAxisd(theta, Vector3d::UnitY()).toRotationMatrix();
+        const double reach = l*std::sin(theta) + r*std::cos(theta);   // along -x
+        const BodyPose A(cyl, x0), B(cyl, x0 + Vector3d(r + reach - dl, 0, 0.5e-3), R);
+        const ContactGeometry g = bodyBody(A, B);
+        ASSERT_TRUE(g.touching);
+        EXPECT_NEAR(g.overlap, dl, 1e-15);
+        EXPECT_NEAR((g.normal - Vector3d::UnitX()).norm(), 0.0, 1e-12);
+    }
+
+    // just apart in every configuration above: no contact, negative depth
+    {
+        const BodyPose A(cyl, x0), B(cyl, x0 + Vector3d(0, 0, 2*l + 1e-6));
+        EXPECT_FALSE(bodyBody(A, B).touching);
+        const BodyPose C(cyl, x0 + Vector3d(2*r + 1e-6, 0, 0));
+        EXPECT_FALSE(bodyBody(A, C).touching);
+        const BodyPose D(cyl, x0, axisToX()), E(cyl, x0 + Vector3d(0, 0, 2*r + 1e-6), axisToY());
+        const ContactGeometry g = bodyBody(D, E);
+        EXPECT_FALSE(g.touching);
+        EXPECT_NEAR(g.overlap, -1e-6, 1e-15);
+    }
+}
+
+
+// Fault (a) of the generic path: at a flat contact (side by side, face on
+// face) a warm-start normal that is a little off the contact normal (last
+// step's normal, before a small move or rotation) stopped the descent at
+// a kink of the support function and overestimated the overlap by 30-70 %
+// (face on face) and up to 4x (side by side). The exact path gives the
+// analytic overlap and normal from any warm start.
+TEST(CylinderContact, StaleWarmStartAtFlatContacts)
+{
+    const Superquadric cyl = bedCylinder();
+    const Vector3d x0(0.01, 0.02, 0.03);
+    const double dl = 2e-5;
+    std::mt19937_64 gen(5);
+    std::uniform_real_distribution<double> U(0.0, 2*pi);
+    NarrowPhaseSettings generic;
+    generic.exactCylinders = false;
+    for (int config = 0; config < 2; ++config)
+    {
+        const bool side = config == 0;
+        const Vector3d nTrue = side ? Vector3d::UnitX() : Vector3d::UnitZ();
+        const Vector3d off = side ? Vector3d(2*r - dl, 0, 0) : Vector3d(0, 0, 2*l - dl);
+        const BodyPose A(cyl, x0), B(cyl, x0 + off);
+        for (double staleAngle : {1e-3, 1e-2, 3e-2, 1e-1})
+        {
+            double worstOld = 0.0;
+            for (int k = 0; k < 50; ++k)
+            {
+                const Vector3d tilt = Eigen::AngleAxisd(U(gen), nTrue).toRotationMatrix()*nTrue.unitOrthogonal();
+                const Vector3d warm = Eigen::AngleAxisd(staleAngle, tilt).toRotationMatrix()*nTrue;
+                const ContactGeometry g = bodyBody(A, B, &warm);
+                ASSERT_TRUE(g.touching);
+                EXPECT_NEAR(g.overlap, dl, 1e-15) << side << " " << staleAngle;
+                EXPECT_NEAR((g.normal - nTrue).norm(), 0.0, 1e-12);
+                const ContactGeometry old = bodyBody(A, B, &warm, generic);
+                worstOld = std::max(worstOld, old.overlap/dl - 1.0);
+            }
+            std::printf("%s, warm normal %.0e rad off: exact path exact; generic path overlap up to +%.0f %%\n",
+                        side ? "side by side" : "face on face", staleAngle, 100*worstOld);
+        }
+    }
+
+    // a moved and rotated pair, warm-started from the normal before the
+    // move: the brute-force depth
+    for (int k = 0; k < 6; ++k)
+    {
+        const Vector3d off = (k % 2 == 0) ? Vector3d(2*r - dl, 0, 0) : Vector3d(0, 0, 2*l - dl);
+        const BodyPose A(cyl, x0);
+        const ContactGeometry g0 = bodyBody(A, BodyPose(cyl, x0 + off));
+        const Matrix3d R = Eigen::AngleAxisd(0.01*(k + 1), Vector3d(0.3, 1, 0.2).normalized()).toRotationMatrix();
+        const BodyPose B(cyl, x0 + off + Vector3d(-2e-6, 1e-4*k, 3e-5), R);
+        Vector3d nRef;
+        const double ref = bruteForceDepth(A, B, nRef);
+        const ContactGeometry g = bodyBody(A, B, &g0.normal);
+        ASSERT_EQ(g.touching, ref > 0.0);
+        EXPECT_LE(g.overlap, ref + 1e-15) << k;
+        EXPECT_GE(g.overlap, ref - 1e-6*r) << k;
+    }
+}
+
+
+// Random configurations: the depth is the brute-force minimum of the
+// closed-form depth function (never above it, at most 1e-6 r below it);
+// the generic superquadric path (eps1 = 1e-4) agrees where its supports
+// are unique (rim against rim: the normal is well away from the axes and
+// their perpendicular planes) to the superquadric rounding, 1e-4 r.
+TEST(CylinderContact, RandomPairsMatchBruteForceAndGeneric)
+{
+    const Superquadric cyl = bedCylinder();
+    std::mt19937_64 gen(11);
+    std::normal_distribution<double> N(0.0, 1.0);
+    NarrowPhaseSettings generic;
+    generic.exactCylinders = false;
+    int tested = 0, compared = 0, iterSum = 0;
+    for (int k = 0; k < 400; ++k)
+    {
+        const Matrix3d RA = Eigen::Quaterniond(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized()).toRotationMatrix();
+        const Matrix3d RB = Eigen::Quaterniond(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized()).toRotationMatrix();
+        const Vector3d dir = Vector3d(N(gen), N(gen), N(gen)).normalized();
+        const BodyPose A(cyl, Vector3d::Zero(), RA);
+        // place B at touching distance along dir (bisection on contact),
+        // then 2e-5 closer
+        BodyPose B(cyl, Vector3d::Zero(), RB);
+        double lo = 0.0, hi = 4*cyl.boundingRadius();
+        for (int b = 0; b < 60; ++b)
+        {
+            const double mid = 0.5*(lo + hi);
+            B.position = mid*dir;
+            (bodyBody(A, B).touching ? lo : hi) = mid;
+        }
+        B.position = (lo - 2e-5)*dir;
+        Vector3d nRef;
+        const double ref = bruteForceDepth(A, B, nRef);
+        const ContactGeometry g = bodyBody(A, B);
+        EXPECT_EQ(g.touching, ref > 0.0) << k;
+        if (!g.touching)
+        {
+            // a separating axis: negative projected overlap
+            EXPECT_LT(depthAlong(A, B, g.normal), 0.0);
+            continue;
+        }
+        // never above the brute-force minimum (an upper bound), and not
+        // below it by more than its resolution
+        EXPECT_LE(g.overlap, ref + 1e-15) << k;
+        EXPECT_GE(g.overlap, ref - 1e-6*r) << k;
+        if (g.overlap > ref + 1e-12)
+        {
+            std::printf("case %d: exact %.6e at n = (%.5f %.5f %.5f), brute force %.6e at (%.5f %.5f %.5f); "
+                        "uA.n %.2e uB.n %.2e\n", k, g.overlap, g.normal.x(), g.normal.y(), g.normal.z(),
+                        ref, nRef.x(), nRef.y(), nRef.z(), RA.col(2).dot(nRef), RB.col(2).dot(nRef));
+        }
+        EXPECT_NEAR(depthAlong(A, B, g.normal), g.overlap, 1e-15);
+        iterSum += g.iterations;
+        ++tested;
+
+        const Vector3d uA = RA.col(2), uB = RB.col(2);
+        const double margin = 0.05;
+        const bool rimRim = std::abs(uA.dot(g.normal)) > margin && std::abs(uB.dot(g.normal)) > margin
+            && (g.normal - uA.dot(g.normal)*uA).norm() > margin && (g.normal - uB.dot(g.normal)*uB).norm() > margin;
+        if (!rimRim) continue;
+        const ContactGeometry s = bodyBody(A, B, nullptr, generic);
+        if (!s.converged) continue;
+        EXPECT_NEAR(s.overlap, g.overlap, 1e-4*r) << k;
+        EXPECT_NEAR((s.normal - g.normal).norm(), 0.0, 2e-2) << k;
+        EXPECT_NEAR((s.point - g.point).norm(), 0.0, 1e-2*r) << k;
+        ++compared;
+    }
+    std::printf("random pairs: %d against brute force, %d against the generic path, mean %.1f iterations\n",
+                tested, compared, double(iterSum)/tested);
+    EXPECT_GE(compared, 30);
+}
