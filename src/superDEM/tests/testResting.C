@@ -88,3 +88,40 @@ TEST(Resting, FlatDiscSettlesFaceDown)
     EXPECT_LT(r.maxGain, 1e-6*r.energyScale);
     EXPECT_LT(r.maxKinetic, 1e-6*r.energyScale);
 }
+
+
+// The bed cylinder (eps1 = 1e-4: the exact cylinder path) lying and
+// standing: dropped slightly tilted, it settles on its side / its face and
+// stays at rest. Lying, the wall contact point is the middle of the
+// contact line (a round-off axial tilt no longer moves it to an end).
+TEST(Resting, BedCylinderLyingStaysLying)
+{
+    const Superquadric cyl(3.05e-3, 3.05e-3, 3.1e-3, 1e-4, 1.0);
+    ASSERT_TRUE(cyl.isCylinder());
+    const Eigen::Quaterniond q0
+    (
+        Eigen::AngleAxisd(0.03, Vector3d(0.2, 1, 0).normalized())
+       *Eigen::AngleAxisd(0.5*3.14159265358979323846, Vector3d::UnitX())
+    );
+    const Result r = dropAndRest(cyl, q0, 60000, 40000, 0.05);
+    std::printf("lying cylinder: |axis . z| = %.2e, height/r = %.5f, max gain %.3e mgr, max KE %.3e mgr\n",
+                std::abs(r.R.col(2).z()), r.height/3.05e-3, r.maxGain/r.energyScale, r.maxKinetic/r.energyScale);
+    EXPECT_LT(std::abs(r.R.col(2).z()), 1e-3);           // axis horizontal
+    EXPECT_NEAR(r.height/3.05e-3, 1.0, 0.02);             // on its side
+    EXPECT_LT(r.maxGain, 1e-6*r.energyScale);
+    EXPECT_LT(r.maxKinetic, 1e-6*r.energyScale);
+}
+
+
+TEST(Resting, BedCylinderStandingStaysStanding)
+{
+    const Superquadric cyl(3.05e-3, 3.05e-3, 3.1e-3, 1e-4, 1.0);
+    const Eigen::Quaterniond q0(Eigen::AngleAxisd(0.1, Vector3d(1, 0.3, 0).normalized()));
+    const Result r = dropAndRest(cyl, q0, 60000, 40000, 0.05);
+    std::printf("standing cylinder: |axis . z| = %.6f, height/c = %.5f, max gain %.3e mgr, max KE %.3e mgr\n",
+                std::abs(r.R.col(2).z()), r.height/3.1e-3, r.maxGain/r.energyScale, r.maxKinetic/r.energyScale);
+    EXPECT_GT(std::abs(r.R.col(2).z()), 0.999);           // face down
+    EXPECT_NEAR(r.height/3.1e-3, 1.0, 0.02);
+    EXPECT_LT(r.maxGain, 1e-6*r.energyScale);
+    EXPECT_LT(r.maxKinetic, 1e-6*r.energyScale);
+}
