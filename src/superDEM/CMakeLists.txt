@@ -44,6 +44,17 @@ target_include_directories(superDEM PUBLIC
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(superDEM PUBLIC Eigen3::Eigen)
 target_compile_options(superDEM PRIVATE -Wall -Wextra)
+
+# Optional OpenMP for the contact detection and the integration loops
+# (DemSolver::setThreads, OMP_NUM_THREADS); results do not depend on the
+# thread count. -DSUPERDEM_OPENMP=OFF builds a serial library.
+option(SUPERDEM_OPENMP "Use OpenMP threads in DemSolver if available" ON)
+if(SUPERDEM_OPENMP)
+    find_package(OpenMP)
+    if(OpenMP_CXX_FOUND)
+        target_link_libraries(superDEM PRIVATE OpenMP::OpenMP_CXX)
+    endif()
+endif()
 set_target_properties(superDEM PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 install(TARGETS superDEM
@@ -90,6 +101,7 @@ if(SUPERDEM_BUILD_TESTS)
         testStress
         testVolumeFraction
         testInsertion
+        testThreads
     )
     foreach(t ${SUPERDEM_TESTS})
         add_executable(${t} tests/${t}.C)

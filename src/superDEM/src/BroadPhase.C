@@ -91,4 +91,18 @@ bool BroadPhase::mayTouch
     return true;
 }
 
+int BroadPhase::lastAxis(std::uint64_t key) const
+{
+    const auto it = last_.find(key);
+    return it != last_.end() ? it->second : -1;
+}
+
+
+void BroadPhase::remember(std::uint64_t key, int hint, int axis)
+{
+    if (axis < 0) return;
+    if (axis == hint) ++hits_;
+    current_[key] = axis;
+}
+
 } // End namespace superDEM

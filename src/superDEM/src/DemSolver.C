@@ -5,9 +5,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace superDEM
 {
@@ -39,8 +44,20 @@ DemSolver::DemSolver()
     time_(0.0),
     evaluation_(0),
     skin_(0.0),
-    lawCacheMaterials_(0)
+    lawCacheMaterials_(0),
+    threads_(0)
 {}
+
+
+int DemSolver::threads() const
+{
+#ifdef _OPENMP
+    if (threads_ > 0) return threads_;
+    return std::getenv("OMP_NUM_THREADS") ? omp_get_max_threads() : 1;
+#else
+    return 1;
+#endif
+}
 
 
 DemSolver::DemSolver(const ParticleSystem& system)
@@ -255,38 +272,85 @@ void DemSolver::updateLawCache()
 }
 
 
+void DemSolver::detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& rot) const
+{
+    const ParticleState& p = system_.particles();
+    const std::size_t i = t.i, j = t.j;
+    const Superquadric& si = system_.particleShape(i);
+    const Superquadric& sj = system_.particleShape(j);
+    t.narrow = false;
+    if (si.isSphere() && sj.isSphere())
+    {
+        t.geometry = sphereSphere(p.position[i], si.a(), p.position[j], sj.a());
+        return;
+    }
+    OrientedBox bi, bj;
+    bi.centre = p.position[i];
+    bi.axes = rot[i];
+    bi.halfExtents = si.halfExtents();
+    bj.centre = p.position[j];
+    bj.axes = rot[j];
+    bj.halfExtents = sj.halfExtents();
+    t.hint = broad_.lastAxis(t.key);
+    t.axis = separatingAxis(bi, bj, t.hint);
+    if (t.axis >= 0) return;
+    // The history is only read here; it changes in the serial pass
+    const ContactRecord* found = history_.find(t.key);
+    const Eigen::Vector3d* warm = (found && live(*found)) ? &found->normal : nullptr;
+    t.geometry = bodyBody
+    (
+        BodyPose(si, p.position[i], rot[i]), BodyPose(sj, p.position[j], rot[j]), warm, narrow_
+    );
+    t.narrow = true;
+}
+
+
+void DemSolver::detectWall(ContactTask& t, const std::vector<Eigen::Matrix3d>& rot) const
+{
+    const ParticleState& p = system_.particles();
+    const Superquadric& si = system_.particleShape(t.i);
+    const PlaneWall& w = system_.walls()[t.j];
+    t.geometry = si.isSphere()
+      ? spherePlane(p.position[t.i], si.a(), w)
+      : bodyPlane(BodyPose(si, p.position[t.i], rot[t.i]), w, narrow_);
+}
+
+
 void DemSolver::computeForces(double dt)
 {
     ParticleState& p = system_.particles();
     const std::size_t n = p.size();
     stats_ = SolverStatistics();
     updateLawCache();
+    const int nThreads = threads();
+    (void)nThreads;
 
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        p.force[i].setZero();
-        p.torque[i].setZero();
-    }
     ++evaluation_;
 
-    // ---- particle pairs
+    // ---- per particle: zero the contact loads, rotation matrices (none
+    // for all-sphere systems, which never read them), bounding radii
     rCache_.resize(n);
-    // Rotation matrices of this evaluation, once per particle (scratch, so
-    // the class layout and the ABI stay unchanged); none for all-sphere
-    // systems, which never read them
     bool anyNonSphere = false;
     for (std::size_t i = 0; i < n && !anyNonSphere; ++i)
     {
         anyNonSphere = !system_.particleShape(i).isSphere();
     }
-    std::vector<Eigen::Matrix3d> rot(anyNonSphere ? n : 0);
-    double rMax = 0.0;
-    for (std::size_t i = 0; i < n; ++i)
+    rot_.resize(anyNonSphere ? n : 0);
+    const long nl = static_cast<long>(n);
+#ifdef _OPENMP
+    #pragma omp parallel for num_threads(nThreads) schedule(static) if (n > 256)
+#endif
+    for (long k = 0; k < nl; ++k)
     {
-        if (anyNonSphere) rot[i] = system_.rotation(i);
+        const std::size_t i = static_cast<std::size_t>(k);
+        p.force[i].setZero();
+        p.torque[i].setZero();
+        if (anyNonSphere) rot_[i] = system_.rotation(i);
         rCache_[i] = system_.particleShape(i).boundingRadius();
-        rMax = std::max(rMax, rCache_[i]);
     }
+    double rMax = 0.0;
+    for (std::size_t i = 0; i < n; ++i) rMax = std::max(rMax, rCache_[i]);
+
     // A single particle has no pairs: no neighbour search at all
     if (n > 1)
     {
@@ -305,46 +369,80 @@ void DemSolver::computeForces(double dt)
     }
     broad_.beginStep();
 
+    // ---- candidates (serial, cheap): bounding spheres overlap
+    pairTasks_.clear();
     for (const NeighbourSearch::Pair& pr : neighbours_.pairs())
     {
         const std::size_t i = pr.first, j = pr.second;
         if (p.mode[i] != MotionMode::Free && p.mode[j] != MotionMode::Free) continue;
         const double rij = rCache_[i] + rCache_[j];
         if ((p.position[j] - p.position[i]).squaredNorm() > rij*rij) continue;
-        ++stats_.candidatePairs;
+        ContactTask t;
+        t.i = i;
+        t.j = j;
+        t.key = pairKey(i, j);
+        t.hint = -1;
+        t.axis = -1;
+        t.narrow = false;
+        pairTasks_.push_back(t);
+    }
+    const std::vector<PlaneWall>& walls = system_.walls();
+    wallTasks_.clear();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (p.mode[i] != MotionMode::Free) continue;
+        for (std::size_t w = 0; w < walls.size(); ++w)
+        {
+            if (walls[w].signedDistance(p.position[i]) >= rCache_[i]) continue;
+            ContactTask t;
+            t.i = i;
+            t.j = w;
+            t.key = wallKey(i, w);
+            t.hint = -1;
+            t.axis = -1;
+            t.narrow = false;
+            wallTasks_.push_back(t);
+        }
+    }
+
+    // ---- detection (parallel): OBB test and narrow phase per task
+    const long nPairs = static_cast<long>(pairTasks_.size());
+    const long nWalls = static_cast<long>(wallTasks_.size());
+#ifdef _OPENMP
+    #pragma omp parallel num_threads(nThreads) if (nPairs + nWalls > 64)
+#endif
+    {
+#ifdef _OPENMP
+        #pragma omp for schedule(dynamic, 32) nowait
+#endif
+        for (long k = 0; k < nPairs; ++k) detectPair(pairTasks_[k], rot_);
+#ifdef _OPENMP
+        #pragma omp for schedule(dynamic, 32)
+#endif
+        for (long k = 0; k < nWalls; ++k) detectWall(wallTasks_[k], rot_);
+    }
+
+    // ---- history, law and force sums (serial, in the serial order)
+    stats_.candidatePairs = pairTasks_.size();
+    for (const ContactTask& t : pairTasks_)
+    {
+        const std::size_t i = t.i, j = t.j;
+        const ContactGeometry& g = t.geometry;
         const Superquadric& si = system_.particleShape(i);
         const Superquadric& sj = system_.particleShape(j);
-        const std::uint64_t key = pairKey(i, j);
-
-        ContactGeometry g;
-        if (si.isSphere() && sj.isSphere())
+        if (!(si.isSphere() && sj.isSphere()))
         {
-            g = sphereSphere(p.position[i], si.a(), p.position[j], sj.a());
-        }
-        else
-        {
-            OrientedBox bi, bj;
-            bi.centre = p.position[i];
-            bi.axes = rot[i];
-            bi.halfExtents = si.halfExtents();
-            bj.centre = p.position[j];
-            bj.axes = rot[j];
-            bj.halfExtents = sj.halfExtents();
-            if (!broad_.mayTouch(key, bi, bj))
+            broad_.remember(t.key, t.hint, t.axis);
+            if (!t.narrow)
             {
                 ++stats_.obbRejected;
                 continue;
             }
-            const ContactRecord* found = history_.find(key);
-            const Eigen::Vector3d* warm = (found && live(*found)) ? &found->normal : nullptr;
-            const BodyPose A(si, p.position[i], rot[i]);
-            const BodyPose B(sj, p.position[j], rot[j]);
-            g = bodyBody(A, B, warm, narrow_);
             if (!g.converged) ++stats_.notConverged;
             if (!g.touching)
             {
                 // Remember the normal for the warm start, no spring
-                ContactRecord& rec = history_[key];
+                ContactRecord& rec = history_[t.key];
                 rec.normal = g.normal;
                 rec.xi.setZero();
                 rec.touching = false;
@@ -358,27 +456,18 @@ void DemSolver::computeForces(double dt)
             stats_.maxRelativeOverlap,
             g.overlap/std::min(minHalfLength(si), minHalfLength(sj))
         );
-        applyContact(i, static_cast<long>(j), 0, g, key, dt);
+        applyContact(i, static_cast<long>(j), 0, g, t.key, dt);
     }
-
-    // ---- walls
-    const std::vector<PlaneWall>& walls = system_.walls();
-    for (std::size_t i = 0; i < n; ++i)
+    for (const ContactTask& t : wallTasks_)
     {
-        if (p.mode[i] != MotionMode::Free) continue;
-        const Superquadric& si = system_.particleShape(i);
-        for (std::size_t w = 0; w < walls.size(); ++w)
-        {
-            if (walls[w].signedDistance(p.position[i]) >= si.boundingRadius()) continue;
-            const ContactGeometry g = si.isSphere()
-              ? spherePlane(p.position[i], si.a(), walls[w])
-              : bodyPlane(BodyPose(si, p.position[i], rot[i]), walls[w], narrow_);
-            if (!g.touching) continue;
-            ++stats_.wallContacts;
-            stats_.maxRelativeOverlap =
-                std::max(stats_.maxRelativeOverlap, g.overlap/minHalfLength(si));
-            applyContact(i, -1, w, g, wallKey(i, w), dt);
-        }
+        const ContactGeometry& g = t.geometry;
+        if (!g.touching) continue;
+        ++stats_.wallContacts;
+        stats_.maxRelativeOverlap = std::max
+        (
+            stats_.maxRelativeOverlap, g.overlap/minHalfLength(system_.particleShape(t.i))
+        );
+        applyContact(t.i, -1, t.j, g, t.key, dt);
     }
 
     // ---- forget pairs not seen in this evaluation
@@ -404,17 +493,29 @@ void DemSolver::advance(double dt, int nSubSteps)
     }
     ParticleState& p = system_.particles();
     const std::size_t n = p.size();
+    const long nl = static_cast<long>(n);
+    const int nThreads = threads();
+    (void)nThreads;
     for (int s = 0; s < nSubSteps; ++s)
     {
         if (!forcesValid_) computeForces(dt);
-        for (std::size_t i = 0; i < n; ++i)
+        // Per particle, independent: any thread count gives the same bits
+#ifdef _OPENMP
+        #pragma omp parallel for num_threads(nThreads) schedule(static) if (n > 256)
+#endif
+        for (long k = 0; k < nl; ++k)
         {
+            const std::size_t i = static_cast<std::size_t>(k);
             Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt);
             Integrator::drift(p, i, dt);
         }
         computeForces(dt);
-        for (std::size_t i = 0; i < n; ++i)
+#ifdef _OPENMP
+        #pragma omp parallel for num_threads(nThreads) schedule(static) if (n > 256)
+#endif
+        for (long k = 0; k < nl; ++k)
         {
+            const std::size_t i = static_cast<std::size_t>(k);
             Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt);
         }
         time_ += dt;
@@ -472,6 +573,18 @@ DemSolver::ContactRecord& DemSolver::ContactTable::operator[](std::uint64_t key)
 
 
 DemSolver::ContactRecord* DemSolver::ContactTable::find(std::uint64_t key)
+{
+    if (keys_.empty()) return nullptr;
+    const std::size_t mask = keys_.size() - 1;
+    for (std::size_t s = slot(key);; s = (s + 1) & mask)
+    {
+        if (keys_[s] == key) return &recs_[s];
+        if (keys_[s] == emptyKey()) return nullptr;
+    }
+}
+
+
+const DemSolver::ContactRecord* DemSolver::ContactTable::find(std::uint64_t key) const
 {
     if (keys_.empty()) return nullptr;
     const std::size_t mask = keys_.size() - 1;

@@ -64,6 +64,14 @@ public:
     //- OBB test with the cached separating axis of pair `key`
     bool mayTouch(std::uint64_t key, const OrientedBox& A, const OrientedBox& B);
 
+    //- The two halves of mayTouch for a parallel loop: the axis that
+    //  separated the pair last step (-1: none; const, so several threads
+    //  may ask at once) ...
+    int lastAxis(std::uint64_t key) const;
+
+    //- ... and, serially, the result axis = separatingAxis(A, B, hint)
+    void remember(std::uint64_t key, int hint, int axis);
+
     //- Number of tests decided by the cached axis (statistics)
     long cacheHits() const { return hits_; }
 

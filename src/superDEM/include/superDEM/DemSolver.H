@@ -123,6 +123,20 @@ public:
 
         NarrowPhaseSettings& narrowPhaseSettings() { return narrow_; }
 
+        //- Threads for the contact detection and the integration (OpenMP
+        //  builds only): 0 (default) = OMP_NUM_THREADS if it is set, else
+        //  1. Serial unless asked for: threads wait for each other several
+        //  times per step, and on a shared machine a thread that lost its
+        //  core stalls the others (a 2-thread run next to one busy process
+        //  was 60x slower than serial). Results do not depend on it:
+        //  the narrow phases run in parallel into a per-pair list, and
+        //  the history, the law and the force sums run serially in the
+        //  serial order, so any thread count gives the same bits.
+        void setThreads(int n) { threads_ = n > 0 ? n : 0; }
+
+        //- Threads used by the next force evaluation (1 without OpenMP)
+        int threads() const;
+
 
     // Coupling interface
 
@@ -232,6 +246,10 @@ private:
         //- The record of key, or nullptr
         ContactRecord* find(std::uint64_t key);
 
+        //- The record of key, or nullptr (read-only; several threads may
+        //  search at once while nobody inserts)
+        const ContactRecord* find(std::uint64_t key) const;
+
         //- Keep only the records with the given stamp
         void purge(std::uint64_t stamp);
 
@@ -266,6 +284,30 @@ private:
 
     static std::uint64_t pairKey(std::size_t i, std::size_t j);
     static std::uint64_t wallKey(std::size_t i, std::size_t w);
+
+    //- One particle pair or particle-wall candidate of a force
+    //  evaluation; the geometry is filled by the (parallel) detection
+    struct ContactTask
+    {
+        std::size_t i;
+        //- Second particle, or the wall index for a wall task
+        std::size_t j;
+        std::uint64_t key;
+        //- Cached OBB axis given to the test, and the separating axis
+        //  found (-1: boxes overlap; not used for sphere pairs and walls)
+        int hint;
+        int axis;
+        //- True if the narrow phase ran (not sphere-sphere, not OBB-rejected)
+        bool narrow;
+        ContactGeometry geometry;
+    };
+
+    //- Detection of one pair task (thread-safe: reads the state, the
+    //  history and the OBB cache, writes only the task)
+    void detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& rot) const;
+
+    //- Detection of one wall task (thread-safe)
+    void detectWall(ContactTask& t, const std::vector<Eigen::Matrix3d>& rot) const;
 
     //- Apply the law for a detected contact between i and j (j < 0: wall w)
     void applyContact
@@ -308,6 +350,16 @@ private:
 
     //- Refresh lawCache_
     void updateLawCache();
+
+    //- Thread count setting (0: OpenMP default)
+    int threads_;
+
+    //- Candidates of the current evaluation (kept to reuse the storage)
+    std::vector<ContactTask> pairTasks_;
+    std::vector<ContactTask> wallTasks_;
+
+    //- Rotation matrices of the current evaluation
+    std::vector<Eigen::Matrix3d> rot_;
 };
 
 } // End namespace superDEM

@@ -1,0 +1,66 @@
+// DemSolver threads: a mixed pour (spheres, exact cylinders, ellipsoids)
+// gives the same bits with 1 and 2 threads (parallel detection into a
+// per-pair list, serial history, law and force sums).
+
+#include "superDEM/DemSolver.H"
+#include "superDEM/Insertion.H"
+
+#include <gtest/gtest.h>
+
+using namespace superDEM;
+using Eigen::Vector3d;
+
+namespace
+{
+
+DemSolver pour(int threads, int steps, std::size_t& contactsSeen)
+{
+    DemSolver dem;
+    dem.setThreads(threads);
+    ParticleSystem& ps = dem.system();
+    const int mat = ps.materials().addMaterial(Material(708.5, 1e7, 0.3));
+    ps.materials().setPair(mat, mat, 0.5, 0.4, 0.05);
+    const Vector3d lo(0, 0, 0), hi(0.03, 0.03, 0.06);
+    ps.addBoxWalls(lo, hi, mat);
+    Insertion ins(3);
+    ParticleTemplate t;
+    t.material = mat;
+    t.randomOrientation = true;
+    t.shape = ps.addShape(Superquadric(3.05e-3, 3.05e-3, 3.1e-3, 1e-4, 1.0));
+    ins.randomSequential(ps, t, lo, Vector3d(0.03, 0.03, 0.02), 60, 2000);
+    t.shape = ps.addShape(Superquadric::sphere(2.5e-3));
+    ins.randomSequential(ps, t, Vector3d(0, 0, 0.02), Vector3d(0.03, 0.03, 0.035), 40, 2000);
+    t.shape = ps.addShape(Superquadric(2e-3, 3e-3, 4e-3, 1.0, 1.0));
+    ins.randomSequential(ps, t, Vector3d(0, 0, 0.035), hi, 30, 2000);
+    dem.setGravity(Vector3d(0, 0, -9.81));
+    const double dt = dem.recommendedTimeStep(1.0);
+    contactsSeen = 0;
+    for (int k = 0; k < steps; ++k)
+    {
+        dem.advance(dt, 1);
+        contactsSeen += dem.statistics().particleContacts;
+    }
+    return dem;
+}
+
+} // anonymous namespace
+
+
+TEST(Threads, SameBitsWithOneAndTwoThreads)
+{
+    std::size_t seenA = 0, seenB = 0;
+    const DemSolver a = pour(1, 3000, seenA), b = pour(2, 3000, seenB);
+    EXPECT_EQ(a.threads(), 1);
+    const ParticleState& pa = a.system().particles();
+    const ParticleState& pb = b.system().particles();
+    ASSERT_EQ(pa.size(), pb.size());
+    ASSERT_GT(pa.size(), 80u);
+    for (std::size_t i = 0; i < pa.size(); ++i)
+    {
+        EXPECT_EQ(pa.position[i], pb.position[i]) << i;
+        EXPECT_EQ(pa.velocity[i], pb.velocity[i]) << i;
+        EXPECT_EQ(pa.orientation[i].coeffs(), pb.orientation[i].coeffs()) << i;
+    }
+    EXPECT_EQ(seenA, seenB);
+    EXPECT_GT(seenA, 1000u);   // contact-step count over the pour
+}
