@@ -9,12 +9,15 @@ Measures particle-steps per second for
      side with the ratio;
   3. cost growth with N: the settled sphere bed cut to a quarter (~900) and
      tiled side by side 1x1, 3x3 and 5x5 (3544 ... 88600 spheres).
-libsuperDEM is serial, so every number is one thread.
+The packed beds run with 1 and 2 DemSolver threads (controlDict demThreads;
+rates per wall-clock second, since CPU time adds up over the threads) and
+are set side by side with LIGGGHTS on one process. The growth runs are one
+thread (rates per CPU second).
 
 Usage (from the repository, after ./Allwmake):
     . etc/bashrc
-    $SUPERIBMFOAM_VENV/bin/python validation/benchmark_dem.py [--quick]
---quick: fewer steps and N up to 3x3 tiles. Runs go to validation/runs/benchmark_dem.
+    $SUPERIBMFOAM_VENV/bin/python validation/benchmark_dem.py [--quick] [--no-growth]
+--quick: fewer steps and N up to 3x3 tiles; --no-growth: skip part 3. Runs go to validation/runs/benchmark_dem.
 """
 
 import argparse
@@ -50,8 +53,9 @@ def settled_case(name):
     return tut
 
 
-def restart_benchmark(name, steps):
-    """Particle-steps/s of superDEMFoam continuing the settled bed."""
+def restart_benchmark(name, steps, threads=1):
+    """Particle-steps/s of superDEMFoam continuing the settled bed with the
+    given number of DemSolver threads (rate: per wall-clock second)."""
     src = settled_case(name)
     t0 = packing.latest_time(src)
     dest = RUNS / name
@@ -62,7 +66,8 @@ def restart_benchmark(name, steps):
     cd = dest / "system/controlDict"
     for key, value in (("settledKineticEnergy", 0), ("vtkSegments", 0),
                        ("writeControl", "timeStep"), ("writeInterval", steps),
-                       ("progressInterval", max(1, steps // 4)), ("startFrom", "latestTime")):
+                       ("progressInterval", max(1, steps // 4)), ("startFrom", "latestTime"),
+                       ("demThreads", threads)):
         cases.set_entry(cd, key, value)
     # endTime: t0 + steps deltaT (deltaT from the log of the settling run)
     dt = float(re.search(r"deltaT auto: (\S+) s", (src / "log.superDEMFoam").read_text()).group(1))
@@ -71,10 +76,12 @@ def restart_benchmark(name, steps):
     _, log = run_logged(dest, ["superDEMFoam"], "log.superDEMFoam")
     m = re.search(r"superDEMFoam: (\d+) steps of (\S+) s, (\d+) particles, (\S+) s CPU: (\S+) "
                   r"particle-steps/s", log)
+    w = re.search(r"wall clock (\S+) s, (\d+) threads: (\S+) particle-steps/s", log)
     last = [l for l in log.splitlines() if l.startswith("Time =")][-1]
     contacts = re.search(r"contacts = (\d+) \+ (\d+)", last)
     return {"steps": int(m.group(1)), "dt": float(m.group(2)), "n": int(m.group(3)),
-            "cpu": float(m.group(4)), "rate": float(m.group(5)),
+            "cpu": float(m.group(4)), "cpu_rate": float(m.group(5)),
+            "wall": float(w.group(1)), "threads": int(w.group(2)), "rate": float(w.group(3)),
             "contacts": int(contacts.group(1)), "wall_contacts": int(contacts.group(2)),
             "case": dest, "time": t0}
 
@@ -213,22 +220,24 @@ def growth_benchmark(sph, tiles, steps):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="fewer steps, N <= 1e4")
+    ap.add_argument("--no-growth", action="store_true", help="only the packed beds and LIGGGHTS")
     args = ap.parse_args()
     RUNS.mkdir(parents=True, exist_ok=True)
     s_steps, c_steps = (500, 200) if args.quick else (2000, 500)
 
-    print("== packed beds (superDEMFoam restarted from the settled state, 1 thread, best of 3)")
+    print("== packed beds (superDEMFoam restarted from the settled state, best of 3, "
+          "rates per wall-clock second)")
     # The machine is shared: every timing is the best of three runs
     best = lambda runs: max(runs, key=lambda r: r["rate"])
-    sph = best([restart_benchmark("spheres", s_steps) for _ in range(3)])
-    print(f"  spheres   N = {sph['n']:5d}  {sph['steps']} steps  {sph['cpu']:.2f} s CPU  "
-          f"{sph['rate']:.3g} particle-steps/s  ({sph['contacts']} + {sph['wall_contacts']} "
-          f"wall contacts)", flush=True)
-    cyl = best([restart_benchmark("cylinders", c_steps) for _ in range(3)])
-    print(f"  cylinders N = {cyl['n']:5d}  {cyl['steps']} steps  {cyl['cpu']:.2f} s CPU  "
-          f"{cyl['rate']:.3g} particle-steps/s  ({cyl['contacts']} + {cyl['wall_contacts']} "
-          f"wall contacts)", flush=True)
-    print("  2 threads: not applicable, libsuperDEM has no threading")
+    beds = {}
+    for name, steps in (("spheres", s_steps), ("cylinders", c_steps)):
+        for threads in (1, 2):
+            r = best([restart_benchmark(name, steps, threads) for _ in range(3)])
+            beds[name, threads] = r
+            print(f"  {name:9s} N = {r['n']:5d}  {r['steps']} steps  {threads} thread{'s' if threads > 1 else ' '}  "
+                  f"wall {r['wall']:.2f} s  CPU {r['cpu']:.2f} s  {r['rate']:.3g} particle-steps/s  "
+                  f"({r['contacts']} + {r['wall_contacts']} wall contacts)", flush=True)
+    sph = beds["spheres", 1]
 
     print("== LIGGGHTS 3.8.0, the same settled sphere bed (1 process, best of 3)")
     lig = liggghts_benchmark(sph, s_steps)
@@ -239,10 +248,18 @@ def main():
     else:
         print(f"  LIGGGHTS  N = {lig['n']:5d}  {s_steps} steps  loop {lig['loop']:.2f} s  "
               f"{lig['rate']:.3g} particle-steps/s  (atoms lost: {lig['lost']})")
-        print(f"  ratio superDEM/LIGGGHTS  spheres {sph['rate'] / lig['rate']:.2f}   "
-              f"cylinders {cyl['rate'] / lig['rate']:.2f}   "
-              "(target: spheres >= 1, cylinders >= 0.2)")
+    print("== particle-steps/s side by side (ratio: superDEM / LIGGGHTS spheres, 1 process)")
+    print(f"  {'bed':9s} {'1 thread':>10s} {'2 threads':>10s} {'2/1':>5s}   {'ratio 1t':>8s} {'ratio 2t':>8s}")
+    for name in ("spheres", "cylinders"):
+        r1, r2 = beds[name, 1]["rate"], beds[name, 2]["rate"]
+        ratios = (f"{r1 / lig['rate']:8.2f} {r2 / lig['rate']:8.2f}" if lig is not None
+                  else f"{'-':>8s} {'-':>8s}")
+        print(f"  {name:9s} {r1:10.3g} {r2:10.3g} {r2 / r1:5.2f}   {ratios}")
+    if lig is not None:
+        print(f"  LIGGGHTS  {lig['rate']:10.3g}   (targets: spheres >= 1, cylinders >= 0.2)")
 
+    if args.no_growth:
+        return
     print("== growth: the settled sphere bed cut to a quarter, and tiled 1x1, 3x3, 5x5")
     tiles = (0.5, 1, 3) if args.quick else (0.5, 1, 3, 5)
     base = None

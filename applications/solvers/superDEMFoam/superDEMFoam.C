@@ -34,7 +34,11 @@ Usage
     settledAfter        0.2;    // energy per mass is below, after this time
                                 // (checked every 50 steps)
     vtkSegments         16;     // surface resolution, 0: no VTK (default 16)
+    demThreads          2;      // DemSolver threads (default 0:
+                                // OMP_NUM_THREADS if set, else 1)
     \endverbatim
+    The end of the log gives particle-steps per CPU second and per
+    wall-clock second (with threads, CPU time adds up over the threads).
 
 \*---------------------------------------------------------------------------*/
 
@@ -42,6 +46,8 @@ Usage
 #include "Time.H"
 #include "IFstream.H"
 #include "OSspecific.H"
+
+#include <chrono>
 
 #include "particleInput.H"
 #include "eigenConversion.H"
@@ -85,6 +91,8 @@ int main(int argc, char *argv[])
     const scalar dt = runTime.deltaTValue();
     const label firstIndex = runTime.timeIndex();
     const scalar cpu0 = runTime.elapsedCpuTime();
+    dem.setThreads(runTime.controlDict().lookupOrDefault<label>("demThreads", 0));
+    const std::chrono::steady_clock::time_point wall0 = std::chrono::steady_clock::now();
 
     Info<< "Starting time loop" << nl << endl;
     while (runTime.run())
@@ -130,7 +138,14 @@ int main(int argc, char *argv[])
     Info<< nl << "superDEMFoam: " << nSteps << " steps of " << dt << " s, "
         << nParticles << " particles, " << cpu << " s CPU: "
         << (cpu > 0 ? scalar(nSteps)*nParticles/cpu : scalar(0))
-        << " particle-steps/s" << nl << "End" << nl << endl;
+        << " particle-steps/s" << nl;
+    const scalar wall = std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - wall0
+    ).count();
+    Info<< "superDEMFoam: wall clock " << wall << " s, " << dem.threads()
+        << " threads: " << (wall > 0 ? scalar(nSteps)*nParticles/wall : scalar(0))
+        << " particle-steps/s (wall)" << nl << "End" << nl << endl;
 
     return 0;
 }
