@@ -65,7 +65,9 @@ const double gaussWeight[8] =
 inline void circularSegment(double r, double q, double& area, double& moment)
 {
     q = std::min(2.0, std::max(0.0, q));
-    const double alpha = 2.0*std::asin(std::sqrt(0.5*q));   // half-angle
+    // half-angle alpha: cos(alpha) = 1 - q, sin(alpha) = sqrt(q (2 - q))
+    const double alpha = 2.0*std::asin(std::sqrt(0.5*q));
+    const double sa = std::sqrt(q*(2.0 - q));
     const double x = 2.0*alpha;
     // alpha - sin(alpha) cos(alpha) = (x - sin x)/2, by series when small
     double xMinusSin;
@@ -76,10 +78,9 @@ inline void circularSegment(double r, double q, double& area, double& moment)
     }
     else
     {
-        xMinusSin = x - std::sin(x);
+        xMinusSin = x - 2.0*sa*(1.0 - q);
     }
     area = 0.5*r*r*xMinusSin;
-    const double sa = std::sin(alpha);
     moment = (2.0/3.0)*r*r*r*sa*sa*sa;
 }
 
@@ -181,10 +182,17 @@ public:
         return value(n);
     }
 
-    //- Curvature part J of the Hessian (derivative of the support points)
-    Eigen::Matrix3d curvature(const Eigen::Vector3d& n) const
+    //- Curvature part of the Hessian, t1^T J t2, with J = d sigma/dn the
+    //  derivative of the support points (rims only: faces and sides are
+    //  flat)
+    double curvature
+    (
+        const Eigen::Vector3d& n,
+        const Eigen::Vector3d& t1,
+        const Eigen::Vector3d& t2
+    ) const
     {
-        return rimCurvature(A_, n) + rimCurvature(B_, n);
+        return rimCurvature(A_, n, t1, t2) + rimCurvature(B_, n, t1, t2);
     }
 
     //- Centred support of C along n (n need not be unit)
@@ -208,17 +216,23 @@ private:
         return C.halfLength*std::abs(an) + C.radius*(n - an*C.axis).norm();
     }
 
-    //- d sigma / dn of the rim part: (r/rho)(P_u - m m^T)
-    static Eigen::Matrix3d rimCurvature(const Cylinder& C, const Eigen::Vector3d& n)
+    //- t1^T (d sigma/dn) t2 of the rim part, d sigma/dn = (r/rho)(P_u - m m^T)
+    static double rimCurvature
+    (
+        const Cylinder& C,
+        const Eigen::Vector3d& n,
+        const Eigen::Vector3d& t1,
+        const Eigen::Vector3d& t2
+    )
     {
         const double an = C.axis.dot(n);
         const Eigen::Vector3d radial = n - an*C.axis;
         const double rho = radial.norm();
-        if (!(rho > kinkTolerance)) return Eigen::Matrix3d::Zero();
+        if (!(rho > kinkTolerance)) return 0.0;
         const Eigen::Vector3d m = radial/rho;
         return (C.radius/rho)*
         (
-            Eigen::Matrix3d::Identity() - C.axis*C.axis.transpose() - m*m.transpose()
+            t1.dot(t2) - C.axis.dot(t1)*C.axis.dot(t2) - m.dot(t1)*m.dot(t2)
         );
     }
 
@@ -358,13 +372,14 @@ bool circleMinimum
         const Eigen::Vector3d tau = pole.cross(n);
         const double f1 = tau.dot(G);
         if (std::abs(f1) <= gradTol) break;
-        const double f2 = tau.dot(D.curvature(n)*tau) - f;
+        const double f2 = D.curvature(n, tau, tau) - f;
         double step = f2 > 1e-6*std::abs(f1) ? -f1/f2 : -signOf(f1)*0.1;
         step = std::max(-0.3, std::min(0.3, step));
         bool accepted = false;
         for (int ls = 0; ls < 8; ++ls)
         {
-            const Eigen::Vector3d m = (std::cos(step)*n + std::sin(step)*tau).normalized();
+            // step as tan(angle): the same Newton step to first order
+            const Eigen::Vector3d m = (n + step*tau).normalized();
             Eigen::Vector3d Gm;
             const double fm = D.value(m, Gm);
             if (fm < f)
@@ -382,20 +397,25 @@ bool circleMinimum
 }
 
 
-//- Minimise delta over the sphere from n (damped Newton in the tangent
-//  plane, analytic Hessian, Armijo line search)
-void smoothMinimum
+//- Minimise delta over the sphere from best.normal (damped Newton in the
+//  tangent plane, analytic Hessian, Armijo line search; probe: first look
+//  around a start on a kink). Replaces best if lower; true if that new
+//  best is a stationary point.
+bool smoothMinimum
 (
     const PairDepth& D,
     double gradTol,
     double size,
     int maxIterations,
+    bool probe,
     Candidate& best,
     int& iterations
 )
 {
     Eigen::Vector3d n = best.normal, G;
     double f = D.value(n, G);
+    bool converged = false;
+    if (probe)
     {
         // A start on a kink (face, side) that is not optimal: the descent
         // leaves it into a cone of directions, where the curvature of the
@@ -422,11 +442,11 @@ void smoothMinimum
         const Eigen::Vector3d t1 = n.unitOrthogonal();
         const Eigen::Vector3d t2 = n.cross(t1);
         const Eigen::Vector2d grad(t1.dot(G), t2.dot(G));
-        if (grad.norm() <= gradTol) break;
-        const Eigen::Matrix3d J = D.curvature(n);
+        if (grad.norm() <= gradTol) { converged = true; break; }
+        const double h12 = D.curvature(n, t1, t2);
         Eigen::Matrix2d H;
-        H << t1.dot(J*t1) - f, t1.dot(J*t2),
-             t2.dot(J*t1), t2.dot(J*t2) - f;
+        H << D.curvature(n, t1, t1) - f, h12,
+             h12, D.curvature(n, t2, t2) - f;
         // Shift to positive definite (flat directions of a face or side)
         const double tr = 0.5*(H(0, 0) + H(1, 1));
         const double dif = 0.5*(H(0, 0) - H(1, 1));
@@ -454,12 +474,14 @@ void smoothMinimum
         if (!accepted) break;
         if (f < 0.0) break;   // separating axis
     }
-    if (f < best.depth)
+    if (f <= best.depth)
     {
         best.normal = n;
         best.depth = f;
         best.stratum = Stratum::smooth;
+        return converged;
     }
+    return false;
 }
 
 
@@ -612,18 +634,83 @@ ContactGeometry cylinderCylinder
         return g;
     };
 
-    // ---- (i) faces, crossed sides, the centre line, the warm start
+    // ---- last step's separating axis may still separate (one evaluation)
+    if (warmNormal)
+    {
+        const Eigen::Vector3d w = warmNormal->normalized();
+        const double f = D.value(w);
+        if (f < 0.0)
+        {
+            best.normal = w;
+            best.depth = f;
+            return separated();
+        }
+    }
+
+    // ---- (i) faces, crossed sides, the centre line (cheap, closed form:
+    // a stale warm start cannot hide a face or crossed-side contact)
     consider(A.axis, Stratum::faceA, true);
     consider(B.axis, Stratum::faceB, true);
     const Eigen::Vector3d cross = A.axis.cross(B.axis);
     const bool parallel = cross.norm() <= kinkTolerance;
     if (!parallel) consider(cross, Stratum::cross, true);
+    // the centre line projected on the side circles (exact for parallel
+    // sides), and for a new contact the centre line itself
     consider(d - A.axis.dot(d)*A.axis, Stratum::sideA, false);
     if (!parallel) consider(d - B.axis.dot(d)*B.axis, Stratum::sideB, false);
-    consider(d, Stratum::smooth, false);
-    if (warmNormal) consider(*warmNormal, classify(A, B, warmNormal->normalized()), false);
+    if (!warmNormal) consider(d, Stratum::smooth, false);
     if (best.depth < 0.0) return separated();
-    bool done = optimal(A, B, d, best, gradTol);
+    bool done = false;
+
+    // ---- (w) warm start: follow last step's minimum on its own stratum
+    // (a side circle: 1-D Newton; smooth: 2-D Newton), then compare with
+    // the candidates above: the lowest is the one certified (a face can be
+    // a local minimum too, e.g. n = u for two cylinders side by side)
+    if (warmNormal)
+    {
+        Candidate w;
+        w.normal = warmNormal->normalized();
+        w.depth = D.value(w.normal);
+        w.stratum = classify(A, B, w.normal);
+        // Last step's minimum, tilted off its face / circle by the motion
+        // since: a face is among the candidates; a side is followed on
+        // its circle again
+        const double snap = 1e-3;
+        if (w.stratum == Stratum::smooth)
+        {
+            const double au = std::abs(A.axis.dot(w.normal)), bv = std::abs(B.axis.dot(w.normal));
+            // (near a face: its candidate above is exact, nothing to refine)
+            if (au > 1.0 - 0.5*snap*snap || bv > 1.0 - 0.5*snap*snap) w.stratum = Stratum::faceA;
+            else if (au < snap && au <= bv) w.stratum = Stratum::sideA;
+            else if (bv < snap) w.stratum = Stratum::sideB;
+        }
+        if (w.stratum == Stratum::cross && parallel) w.stratum = Stratum::sideA;
+        bool refined = false;
+        if (w.stratum == Stratum::sideA || w.stratum == Stratum::sideB)
+        {
+            const Eigen::Vector3d& pole = w.stratum == Stratum::sideA ? A.axis : B.axis;
+            const Stratum st = w.stratum;
+            refined = circleMinimum(D, pole, w.normal, gradTol, settings.maxIterations, w, iterations);
+            if (refined)
+            {
+                w.stratum = parallel ? st : classify(A, B, w.normal);
+                if (w.stratum == Stratum::smooth) w.stratum = st;
+            }
+        }
+        else if (w.stratum == Stratum::smooth)
+        {
+            Candidate start = w;
+            refined = smoothMinimum(D, gradTol, size, settings.maxIterations, false, start, iterations);
+            w = start;
+        }
+        // not refined (a kink stopped the descent) it may still be the
+        // lowest so far and the start of (ii)
+        if (w.depth < best.depth) best = w;
+        if (best.depth < 0.0) return separated();
+        // a converged smooth minimum is optimal by itself
+        if (refined && best.stratum == Stratum::smooth && best.depth == w.depth) done = true;
+    }
+    if (!done) done = optimal(A, B, d, best, gradTol);
 
     // ---- (ii) sides: minimise along the circles perpendicular to the axes
     if (!done)
@@ -656,7 +743,7 @@ ContactGeometry cylinderCylinder
     g.converged = true;
     if (!done)
     {
-        smoothMinimum(D, gradTol, size, settings.maxIterations, best, iterations);
+        smoothMinimum(D, gradTol, size, settings.maxIterations, true, best, iterations);
         if (best.depth < 0.0) return separated();
         if (best.stratum == Stratum::smooth)
         {

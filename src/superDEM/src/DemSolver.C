@@ -196,13 +196,13 @@ void DemSolver::applyContact
     const Eigen::Vector3d vI = p.velocity[i] + p.omega[i].cross(rI);
     Eigen::Vector3d vJ = Eigen::Vector3d::Zero();
     Eigen::Vector3d rJ = Eigen::Vector3d::Zero();
-    double rEff = contactRadius(i);
+    double rEff = radiusCache_[i];
     double mEff = massForContact(p, i);
     if (j >= 0)
     {
         rJ = g.point - p.position[j];
         vJ = p.velocity[j] + p.omega[j].cross(rJ);
-        rEff = effectiveRadius(rEff, contactRadius(j));
+        rEff = effectiveRadius(rEff, radiusCache_[j]);
         mEff = effectiveMass(mEff, massForContact(p, j));
     }
     if (!(mEff > 0.0)) return;   // two bodies of infinite mass
@@ -284,16 +284,27 @@ void DemSolver::detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& r
         t.geometry = sphereSphere(p.position[i], si.a(), p.position[j], sj.a());
         return;
     }
-    OrientedBox bi, bj;
-    bi.centre = p.position[i];
-    bi.axes = rot[i];
-    bi.halfExtents = si.halfExtents();
-    bj.centre = p.position[j];
-    bj.axes = rot[j];
-    bj.halfExtents = sj.halfExtents();
-    t.hint = broad_.lastAxis(t.key);
-    t.axis = separatingAxis(bi, bj, t.hint);
-    if (t.axis >= 0) return;
+    // Exact cylinder pairs skip the box test: last step's separating axis
+    // (one closed-form evaluation) rejects a separated pair faster
+    const bool exactPair = narrow_.exactCylinders && si.isCylinder() && sj.isCylinder();
+    if (exactPair)
+    {
+        t.hint = -1;
+        t.axis = -1;
+    }
+    else
+    {
+        OrientedBox bi, bj;
+        bi.centre = p.position[i];
+        bi.axes = rot[i];
+        bi.halfExtents = si.halfExtents();
+        bj.centre = p.position[j];
+        bj.axes = rot[j];
+        bj.halfExtents = sj.halfExtents();
+        t.hint = broad_.lastAxis(t.key);
+        t.axis = separatingAxis(bi, bj, t.hint);
+        if (t.axis >= 0) return;
+    }
     // The history is only read here; it changes in the serial pass
     const ContactRecord* found = history_.find(t.key);
     const Eigen::Vector3d* warm = (found && live(*found)) ? &found->normal : nullptr;
@@ -330,6 +341,7 @@ void DemSolver::computeForces(double dt)
     // ---- per particle: zero the contact loads, rotation matrices (none
     // for all-sphere systems, which never read them), bounding radii
     rCache_.resize(n);
+    radiusCache_.resize(n);
     bool anyNonSphere = false;
     for (std::size_t i = 0; i < n && !anyNonSphere; ++i)
     {
@@ -347,6 +359,7 @@ void DemSolver::computeForces(double dt)
         p.torque[i].setZero();
         if (anyNonSphere) rot_[i] = system_.rotation(i);
         rCache_[i] = system_.particleShape(i).boundingRadius();
+        radiusCache_[i] = contactRadius(i);
     }
     double rMax = 0.0;
     for (std::size_t i = 0; i < n; ++i) rMax = std::max(rMax, rCache_[i]);
@@ -369,74 +382,21 @@ void DemSolver::computeForces(double dt)
     }
     broad_.beginStep();
 
-    // ---- candidates (serial, cheap): bounding spheres overlap
-    pairTasks_.clear();
-    for (const NeighbourSearch::Pair& pr : neighbours_.pairs())
-    {
-        const std::size_t i = pr.first, j = pr.second;
-        if (p.mode[i] != MotionMode::Free && p.mode[j] != MotionMode::Free) continue;
-        const double rij = rCache_[i] + rCache_[j];
-        if ((p.position[j] - p.position[i]).squaredNorm() > rij*rij) continue;
-        ContactTask t;
-        t.i = i;
-        t.j = j;
-        t.key = pairKey(i, j);
-        t.hint = -1;
-        t.axis = -1;
-        t.narrow = false;
-        pairTasks_.push_back(t);
-    }
-    const std::vector<PlaneWall>& walls = system_.walls();
-    wallTasks_.clear();
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        if (p.mode[i] != MotionMode::Free) continue;
-        for (std::size_t w = 0; w < walls.size(); ++w)
-        {
-            if (walls[w].signedDistance(p.position[i]) >= rCache_[i]) continue;
-            ContactTask t;
-            t.i = i;
-            t.j = w;
-            t.key = wallKey(i, w);
-            t.hint = -1;
-            t.axis = -1;
-            t.narrow = false;
-            wallTasks_.push_back(t);
-        }
-    }
-
-    // ---- detection (parallel): OBB test and narrow phase per task
-    const long nPairs = static_cast<long>(pairTasks_.size());
-    const long nWalls = static_cast<long>(wallTasks_.size());
-#ifdef _OPENMP
-    #pragma omp parallel num_threads(nThreads) if (nPairs + nWalls > 64)
-#endif
-    {
-#ifdef _OPENMP
-        #pragma omp for schedule(dynamic, 32) nowait
-#endif
-        for (long k = 0; k < nPairs; ++k) detectPair(pairTasks_[k], rot_);
-#ifdef _OPENMP
-        #pragma omp for schedule(dynamic, 32)
-#endif
-        for (long k = 0; k < nWalls; ++k) detectWall(wallTasks_[k], rot_);
-    }
-
-    // ---- history, law and force sums (serial, in the serial order)
-    stats_.candidatePairs = pairTasks_.size();
-    for (const ContactTask& t : pairTasks_)
+    // ---- the serial part of a pair task: OBB cache, history, law, sums
+    auto finishPair = [&](const ContactTask& t)
     {
         const std::size_t i = t.i, j = t.j;
         const ContactGeometry& g = t.geometry;
         const Superquadric& si = system_.particleShape(i);
         const Superquadric& sj = system_.particleShape(j);
+        ++stats_.candidatePairs;
         if (!(si.isSphere() && sj.isSphere()))
         {
             broad_.remember(t.key, t.hint, t.axis);
             if (!t.narrow)
             {
                 ++stats_.obbRejected;
-                continue;
+                return;
             }
             if (!g.converged) ++stats_.notConverged;
             if (!g.touching)
@@ -449,7 +409,7 @@ void DemSolver::computeForces(double dt)
                 rec.stamp = evaluation_;
             }
         }
-        if (!g.touching) continue;
+        if (!g.touching) return;
         ++stats_.particleContacts;
         stats_.maxRelativeOverlap = std::max
         (
@@ -457,17 +417,98 @@ void DemSolver::computeForces(double dt)
             g.overlap/std::min(minHalfLength(si), minHalfLength(sj))
         );
         applyContact(i, static_cast<long>(j), 0, g, t.key, dt);
-    }
-    for (const ContactTask& t : wallTasks_)
+    };
+    auto finishWall = [&](const ContactTask& t)
     {
         const ContactGeometry& g = t.geometry;
-        if (!g.touching) continue;
+        if (!g.touching) return;
         ++stats_.wallContacts;
         stats_.maxRelativeOverlap = std::max
         (
             stats_.maxRelativeOverlap, g.overlap/minHalfLength(system_.particleShape(t.i))
         );
         applyContact(t.i, -1, t.j, g, t.key, dt);
+    };
+    auto makeTask = [](std::size_t i, std::size_t j, std::uint64_t key)
+    {
+        ContactTask t;
+        t.i = i;
+        t.j = j;
+        t.key = key;
+        t.hint = -1;
+        t.axis = -1;
+        t.narrow = false;
+        return t;
+    };
+    // One thread: detect and finish each task at once (the same order and
+    // the same bits as the parallel path: a task reads only its own
+    // history record, which no other task writes). Several: candidates
+    // (serial, cheap), detection (parallel), then the serial part in the
+    // serial order.
+    const bool fused = nThreads <= 1;
+    const std::vector<PlaneWall>& walls = system_.walls();
+    pairTasks_.clear();
+    wallTasks_.clear();
+
+    // ---- candidates: bounding spheres overlap
+    for (const NeighbourSearch::Pair& pr : neighbours_.pairs())
+    {
+        const std::size_t i = pr.first, j = pr.second;
+        if (p.mode[i] != MotionMode::Free && p.mode[j] != MotionMode::Free) continue;
+        const double rij = rCache_[i] + rCache_[j];
+        if ((p.position[j] - p.position[i]).squaredNorm() > rij*rij) continue;
+        ContactTask t = makeTask(i, j, pairKey(i, j));
+        if (fused)
+        {
+            detectPair(t, rot_);
+            finishPair(t);
+        }
+        else
+        {
+            pairTasks_.push_back(t);
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (p.mode[i] != MotionMode::Free) continue;
+        for (std::size_t w = 0; w < walls.size(); ++w)
+        {
+            if (walls[w].signedDistance(p.position[i]) >= rCache_[i]) continue;
+            ContactTask t = makeTask(i, w, wallKey(i, w));
+            if (fused)
+            {
+                detectWall(t, rot_);
+                finishWall(t);
+            }
+            else
+            {
+                wallTasks_.push_back(t);
+            }
+        }
+    }
+
+    if (!fused)
+    {
+        // ---- detection (parallel): OBB test and narrow phase per task
+        const long nPairs = static_cast<long>(pairTasks_.size());
+        const long nWalls = static_cast<long>(wallTasks_.size());
+#ifdef _OPENMP
+        #pragma omp parallel num_threads(nThreads) if (nPairs + nWalls > 64)
+#endif
+        {
+#ifdef _OPENMP
+            #pragma omp for schedule(dynamic, 32) nowait
+#endif
+            for (long k = 0; k < nPairs; ++k) detectPair(pairTasks_[k], rot_);
+#ifdef _OPENMP
+            #pragma omp for schedule(dynamic, 32)
+#endif
+            for (long k = 0; k < nWalls; ++k) detectWall(wallTasks_[k], rot_);
+        }
+
+        // ---- history, law and force sums (serial, in the serial order)
+        for (const ContactTask& t : pairTasks_) finishPair(t);
+        for (const ContactTask& t : wallTasks_) finishWall(t);
     }
 
     // ---- forget pairs not seen in this evaluation

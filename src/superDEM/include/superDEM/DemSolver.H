@@ -335,6 +335,8 @@ private:
     double time_;
     std::vector<Eigen::Vector3d> xCache_;
     std::vector<double> rCache_;
+    //- contactRadius() per particle for the current evaluation
+    std::vector<double> radiusCache_;
 
     //- Verlet list: positions at the last neighbour build and its skin;
     //  the list is rebuilt once a particle has moved skin/2 (pairs are
