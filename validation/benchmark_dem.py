@@ -21,6 +21,7 @@ Usage (from the repository, after ./Allwmake):
 """
 
 import argparse
+import os
 import re
 import shutil
 import subprocess
@@ -223,6 +224,11 @@ def main():
     ap.add_argument("--no-growth", action="store_true", help="only the packed beds and LIGGGHTS")
     args = ap.parse_args()
     RUNS.mkdir(parents=True, exist_ok=True)
+    # Threads sleep instead of spinning while they wait: on a shared machine
+    # a spinning thread takes the core its partner needs
+    os.environ.setdefault("OMP_WAIT_POLICY", "passive")
+    print(f"OMP_WAIT_POLICY={os.environ['OMP_WAIT_POLICY']}; load average before: "
+          f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     s_steps, c_steps = (500, 200) if args.quick else (2000, 500)
 
     print("== packed beds (superDEMFoam restarted from the settled state, best of 3, "

@@ -334,7 +334,6 @@ void DemSolver::computeForces(double dt)
     stats_ = SolverStatistics();
     updateLawCache();
     const int nThreads = threads();
-    (void)nThreads;
 
     ++evaluation_;
 
@@ -349,9 +348,6 @@ void DemSolver::computeForces(double dt)
     }
     rot_.resize(anyNonSphere ? n : 0);
     const long nl = static_cast<long>(n);
-#ifdef _OPENMP
-    #pragma omp parallel for num_threads(nThreads) schedule(static) if (n > 256)
-#endif
     for (long k = 0; k < nl; ++k)
     {
         const std::size_t i = static_cast<std::size_t>(k);
@@ -535,15 +531,11 @@ void DemSolver::advance(double dt, int nSubSteps)
     ParticleState& p = system_.particles();
     const std::size_t n = p.size();
     const long nl = static_cast<long>(n);
-    const int nThreads = threads();
-    (void)nThreads;
     for (int s = 0; s < nSubSteps; ++s)
     {
         if (!forcesValid_) computeForces(dt);
-        // Per particle, independent: any thread count gives the same bits
-#ifdef _OPENMP
-        #pragma omp parallel for num_threads(nThreads) schedule(static) if (n > 256)
-#endif
+        // Per particle and cheap (0.1 us): serial, since every parallel
+        // region waits for all threads (see setThreads)
         for (long k = 0; k < nl; ++k)
         {
             const std::size_t i = static_cast<std::size_t>(k);
@@ -551,9 +543,6 @@ void DemSolver::advance(double dt, int nSubSteps)
             Integrator::drift(p, i, dt);
         }
         computeForces(dt);
-#ifdef _OPENMP
-        #pragma omp parallel for num_threads(nThreads) schedule(static) if (n > 256)
-#endif
         for (long k = 0; k < nl; ++k)
         {
             const std::size_t i = static_cast<std::size_t>(k);
