@@ -162,7 +162,8 @@ public:
 
     PairDepth(const Cylinder& A, const Cylinder& B)
     :
-        A_(A), B_(B), d_(B.centre - A.centre)
+        A_(A), B_(B), d_(B.centre - A.centre),
+        lastNormal_(Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()))
     {}
 
     const Eigen::Vector3d& centreLine() const { return d_; }
@@ -175,11 +176,14 @@ public:
 
     //- delta(n) and its gradient G (n unit). The value is summed from the
     //  support functions, not n.G: next to a face direction the radial
-    //  unit vector is round-off, and so is n.G.
+    //  unit vector is round-off, and so is n.G. Keeps the rim directions
+    //  for curvature() at the same n.
     double value(const Eigen::Vector3d& n, Eigen::Vector3d& G) const
     {
-        G = support(A_, n) + support(B_, n) - d_;
-        return value(n);
+        const double f = local(A_, n, localA_) + local(B_, n, localB_) - n.dot(d_);
+        G = localA_.sigma + localB_.sigma - d_;
+        lastNormal_ = n;
+        return f;
     }
 
     //- Curvature part of the Hessian, t1^T J t2, with J = d sigma/dn the
@@ -192,7 +196,12 @@ public:
         const Eigen::Vector3d& t2
     ) const
     {
-        return rimCurvature(A_, n, t1, t2) + rimCurvature(B_, n, t1, t2);
+        if (n != lastNormal_)
+        {
+            Eigen::Vector3d G;
+            value(n, G);
+        }
+        return rimCurvature(A_, localA_, t1, t2) + rimCurvature(B_, localB_, t1, t2);
     }
 
     //- Centred support of C along n (n need not be unit)
@@ -216,29 +225,55 @@ private:
         return C.halfLength*std::abs(an) + C.radius*(n - an*C.axis).norm();
     }
 
+    //- One body at n: support point, rim direction and |n - (u.n) u|
+    struct Local
+    {
+        Eigen::Vector3d sigma;
+        Eigen::Vector3d m;
+        double rho;
+    };
+
+    //- h(n) of C, filling L
+    static double local(const Cylinder& C, const Eigen::Vector3d& n, Local& L)
+    {
+        const double an = C.axis.dot(n);
+        const Eigen::Vector3d radial = n - an*C.axis;
+        L.rho = radial.norm();
+        L.sigma = (an < 0.0 ? -C.halfLength : C.halfLength)*C.axis;
+        if (L.rho > 1e-12)
+        {
+            L.m = radial/L.rho;
+            L.sigma += C.radius*L.m;
+        }
+        else
+        {
+            L.m.setZero();
+        }
+        return C.halfLength*std::abs(an) + C.radius*L.rho;
+    }
+
     //- t1^T (d sigma/dn) t2 of the rim part, d sigma/dn = (r/rho)(P_u - m m^T)
     static double rimCurvature
     (
         const Cylinder& C,
-        const Eigen::Vector3d& n,
+        const Local& L,
         const Eigen::Vector3d& t1,
         const Eigen::Vector3d& t2
     )
     {
-        const double an = C.axis.dot(n);
-        const Eigen::Vector3d radial = n - an*C.axis;
-        const double rho = radial.norm();
-        if (!(rho > kinkTolerance)) return 0.0;
-        const Eigen::Vector3d m = radial/rho;
-        return (C.radius/rho)*
+        if (!(L.rho > kinkTolerance)) return 0.0;
+        return (C.radius/L.rho)*
         (
-            t1.dot(t2) - C.axis.dot(t1)*C.axis.dot(t2) - m.dot(t1)*m.dot(t2)
+            t1.dot(t2) - C.axis.dot(t1)*C.axis.dot(t2) - L.m.dot(t1)*L.m.dot(t2)
         );
     }
 
     const Cylinder& A_;
     const Cylinder& B_;
     const Eigen::Vector3d d_;
+    //- Cache of the last value(n, G)
+    mutable Local localA_, localB_;
+    mutable Eigen::Vector3d lastNormal_;
 };
 
 
