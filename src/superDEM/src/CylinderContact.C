@@ -684,11 +684,34 @@ ContactGeometry cylinderCylinder
 
     // ---- (i) faces, crossed sides, the centre line (cheap, closed form:
     // a stale warm start cannot hide a face or crossed-side contact)
-    consider(A.axis, Stratum::faceA, true);
-    consider(B.axis, Stratum::faceB, true);
+    // in closed form: along u_A, delta = l_A + l_B |u_A.u_B| + r_B |u_A x u_B|
+    // - |u_A.d|; along the crossed axes w, delta = r_A + r_B - |w.d|
     const Eigen::Vector3d cross = A.axis.cross(B.axis);
-    const bool parallel = cross.norm() <= kinkTolerance;
-    if (!parallel) consider(cross, Stratum::cross, true);
+    const double sinAB = cross.norm(), cosAB = std::abs(A.axis.dot(B.axis));
+    const bool parallel = sinAB <= kinkTolerance;
+    auto take = [&](const Eigen::Vector3d& n, double f, Stratum st)
+    {
+        if (f < best.depth) { best.normal = n; best.depth = f; best.stratum = st; }
+    };
+    const double ud = A.axis.dot(d), vd = B.axis.dot(d);
+    take
+    (
+        ud < 0.0 ? Eigen::Vector3d(-A.axis) : A.axis,
+        A.halfLength + B.halfLength*cosAB + B.radius*sinAB - std::abs(ud),
+        Stratum::faceA
+    );
+    take
+    (
+        vd < 0.0 ? Eigen::Vector3d(-B.axis) : B.axis,
+        B.halfLength + A.halfLength*cosAB + A.radius*sinAB - std::abs(vd),
+        Stratum::faceB
+    );
+    if (!parallel)
+    {
+        const Eigen::Vector3d w = cross/sinAB;
+        const double wd = w.dot(d);
+        take(wd < 0.0 ? Eigen::Vector3d(-w) : w, A.radius + B.radius - std::abs(wd), Stratum::cross);
+    }
     // the centre line projected on the side circles (exact for parallel
     // sides), and for a new contact the centre line itself
     consider(d - A.axis.dot(d)*A.axis, Stratum::sideA, false);
