@@ -242,7 +242,7 @@ private:
         L.sigma = (an < 0.0 ? -C.halfLength : C.halfLength)*C.axis;
         if (L.rho > 1e-12)
         {
-            L.m = radial/L.rho;
+            L.m = radial*(1.0/L.rho);
             L.sigma += C.radius*L.m;
         }
         else
@@ -713,10 +713,15 @@ ContactGeometry cylinderCylinder
         take(wd < 0.0 ? Eigen::Vector3d(-w) : w, A.radius + B.radius - std::abs(wd), Stratum::cross);
     }
     // the centre line projected on the side circles (exact for parallel
-    // sides), and for a new contact the centre line itself
-    consider(d - A.axis.dot(d)*A.axis, Stratum::sideA, false);
-    if (!parallel) consider(d - B.axis.dot(d)*B.axis, Stratum::sideB, false);
-    if (!warmNormal) consider(d, Stratum::smooth, false);
+    // sides) and the centre line itself: for a new contact here, after a
+    // warm start only if that fails
+    auto considerCentreLine = [&]()
+    {
+        consider(d - A.axis.dot(d)*A.axis, Stratum::sideA, false);
+        if (!parallel) consider(d - B.axis.dot(d)*B.axis, Stratum::sideB, false);
+        consider(d, Stratum::smooth, false);
+    };
+    if (!warmNormal) considerCentreLine();
     if (best.depth < 0.0) return separated();
     bool done = false;
 
@@ -769,6 +774,13 @@ ContactGeometry cylinderCylinder
         if (refined && best.stratum == Stratum::smooth && best.depth == w.depth) done = true;
     }
     if (!done) done = optimal(A, B, d, best, gradTol);
+
+    if (!done && warmNormal)
+    {
+        considerCentreLine();
+        if (best.depth < 0.0) return separated();
+        done = optimal(A, B, d, best, gradTol);
+    }
 
     // ---- (ii) sides: minimise along the circles perpendicular to the axes
     if (!done)
