@@ -229,7 +229,7 @@ def main():
     os.environ.setdefault("OMP_WAIT_POLICY", "passive")
     print(f"OMP_WAIT_POLICY={os.environ['OMP_WAIT_POLICY']}; load average before: "
           f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}")
-    s_steps, c_steps = (500, 200) if args.quick else (2000, 500)
+    s_steps, c_steps = (500, 300) if args.quick else (2000, 1500)
 
     print("== packed beds (superDEMFoam restarted from the settled state, best of 3, "
           "rates per wall-clock second)")
