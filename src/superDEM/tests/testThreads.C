@@ -7,13 +7,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+
 using namespace superDEM;
 using Eigen::Vector3d;
 
 namespace
 {
 
-DemSolver pour(int threads, int steps, std::size_t& contactsSeen)
+DemSolver pour(int threads, int steps, std::size_t& contactsSeen, double& maxOverlap)
 {
     DemSolver dem;
     dem.setThreads(threads);
@@ -32,13 +35,16 @@ DemSolver pour(int threads, int steps, std::size_t& contactsSeen)
     ins.randomSequential(ps, t, Vector3d(0, 0, 0.02), Vector3d(0.03, 0.03, 0.035), 40, 2000);
     t.shape = ps.addShape(Superquadric(2e-3, 3e-3, 4e-3, 1.0, 1.0));
     ins.randomSequential(ps, t, Vector3d(0, 0, 0.035), hi, 30, 2000);
-    dem.setGravity(Vector3d(0, 0, -9.81));
+    // strong gravity: the bodies land and pile up within the 3000 steps
+    dem.setGravity(Vector3d(0, 0, -100.0));
     const double dt = dem.recommendedTimeStep(1.0);
     contactsSeen = 0;
+    maxOverlap = 0.0;
     for (int k = 0; k < steps; ++k)
     {
         dem.advance(dt, 1);
         contactsSeen += dem.statistics().particleContacts;
+        maxOverlap = std::max(maxOverlap, dem.statistics().maxRelativeOverlap);
     }
     return dem;
 }
@@ -49,7 +55,8 @@ DemSolver pour(int threads, int steps, std::size_t& contactsSeen)
 TEST(Threads, SameBitsWithOneAndTwoThreads)
 {
     std::size_t seenA = 0, seenB = 0;
-    const DemSolver a = pour(1, 3000, seenA), b = pour(2, 3000, seenB);
+    double overlapA = 0.0, overlapB = 0.0;
+    const DemSolver a = pour(1, 3000, seenA, overlapA), b = pour(2, 3000, seenB, overlapB);
     EXPECT_EQ(a.threads(), 1);
     const ParticleState& pa = a.system().particles();
     const ParticleState& pb = b.system().particles();
@@ -63,4 +70,15 @@ TEST(Threads, SameBitsWithOneAndTwoThreads)
     }
     EXPECT_EQ(seenA, seenB);
     EXPECT_GT(seenA, 1000u);   // contact-step count over the pour
+    EXPECT_EQ(overlapA, overlapB);
+    // a sane pour: overlaps stay small (E = 1e7 Pa, impacts < 1 m/s) and
+    // everything stays in the box
+    std::printf("pour: %zu contact-steps, largest overlap %.3f of the smallest half-length\n",
+                seenA, overlapA);
+    EXPECT_LT(overlapA, 0.1);
+    for (std::size_t i = 0; i < pa.size(); ++i)
+    {
+        ASSERT_TRUE(pa.position[i].allFinite());
+        EXPECT_TRUE((pa.position[i].array() > 0.0).all() && (pa.position[i].array() < Eigen::Array3d(0.03, 0.03, 0.06)).all()) << i;
+    }
 }
