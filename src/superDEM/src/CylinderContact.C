@@ -670,14 +670,15 @@ ContactGeometry cylinderCylinder
     };
 
     // ---- last step's separating axis may still separate (one evaluation)
+    Candidate warm;
     if (warmNormal)
     {
-        const Eigen::Vector3d w = warmNormal->normalized();
-        const double f = D.value(w);
-        if (f < 0.0)
+        warm.normal = warmNormal->normalized();
+        warm.depth = D.value(warm.normal);
+        if (warm.depth < 0.0)
         {
-            best.normal = w;
-            best.depth = f;
+            best.normal = warm.normal;
+            best.depth = warm.depth;
             return separated();
         }
     }
@@ -731,9 +732,7 @@ ContactGeometry cylinderCylinder
     // a local minimum too, e.g. n = u for two cylinders side by side)
     if (warmNormal)
     {
-        Candidate w;
-        w.normal = warmNormal->normalized();
-        w.depth = D.value(w.normal);
+        Candidate w = warm;
         w.stratum = classify(A, B, w.normal);
         // Last step's minimum, tilted off its face / circle by the motion
         // since: a face is among the candidates; a side is followed on
