@@ -18,11 +18,18 @@ Description
     Effective radius: the sphere radius for spheres, the volume-equivalent
     radius for any other shape (see README for why).
 
+    Threads (OpenMP builds, setThreads or OMP_NUM_THREADS; serial by
+    default): the candidates are listed serially, their box tests and
+    narrow phases run in parallel into the list, and the history, the law
+    and the force sums then run serially in list order, so the result is
+    the same bits for any thread count.
+
 Usage
     superDEM::DemSolver dem;                      // owns a ParticleSystem
     ... fill dem.system() (shapes, materials, walls, particles) ...
     dem.setGravity(Eigen::Vector3d(0, 0, -9.81));
     dem.setFluidDensity(1.2);
+    dem.setThreads(2);                            // optional
     double dt = dem.recommendedTimeStep(1.0);     // impact speed 1 m/s
     // every CFD step:
     for (i...) dem.setExternalForceTorque(i, Ffluid[i], Tfluid[i]);

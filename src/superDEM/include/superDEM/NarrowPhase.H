@@ -60,6 +60,7 @@ Usage
 
 SourceFiles
     NarrowPhase.C
+    CylinderContact.C
 
 \*---------------------------------------------------------------------------*/
 
