@@ -544,8 +544,7 @@ Eigen::Vector3d faceContactPoint
 (
     const Cylinder& P,
     const Cylinder& O,
-    const Eigen::Vector3d& np,
-    double depth
+    const Eigen::Vector3d& np
 )
 {
     const Eigen::Vector3d faceCentre =
@@ -559,16 +558,15 @@ Eigen::Vector3d faceContactPoint
     q -= np.dot(q)*np;
     const double qn = q.norm();
     if (qn > P.radius) q *= P.radius/qn;
-    (void)depth;
     return faceCentre + q;
 }
 
 
-//- Axial interval [lo, hi] of the generator of A covered by B's
-//  generator, both along unit n's sides, around their crossing: the
-//  middle of the overlap of the two segments, restricted to where the
-//  crossing bodies still overlap (a half-width sqrt(2 depth r)/sin of the
-//  crossing angle about the crossing, all of it when parallel)
+//- Contact point of two sides (n perpendicular to both axes): on A's
+//  generator, the middle of the part that B's generator covers, restricted
+//  to where the crossing bodies still overlap (a half-width
+//  sqrt(2 depth r)/sin of the crossing angle about the crossing; all of it
+//  when parallel)
 Eigen::Vector3d sideContactPoint
 (
     const Cylinder& A,
@@ -849,11 +847,11 @@ ContactGeometry cylinderCylinder
             }
             else
             {
-                p = faceContactPoint(A, B, n, g.overlap);
+                p = faceContactPoint(A, B, n);
             }
             break;
         case Stratum::faceB:
-            p = faceContactPoint(B, A, -n, g.overlap);
+            p = faceContactPoint(B, A, -n);
             break;
         case Stratum::cross:
             p = sideContactPoint(A, B, n, g.overlap);
