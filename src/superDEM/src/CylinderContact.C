@@ -669,6 +669,9 @@ ContactGeometry cylinderCylinder
 
     // ---- last step's separating axis may still separate (one evaluation)
     Candidate warm;
+    warm.normal = Eigen::Vector3d::UnitZ();
+    warm.depth = std::numeric_limits<double>::max();
+    warm.stratum = Stratum::smooth;
     if (warmNormal)
     {
         warm.normal = warmNormal->normalized();
