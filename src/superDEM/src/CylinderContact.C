@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace superDEM
 {
@@ -598,6 +599,55 @@ Eigen::Vector3d sideContactPoint
     return pA + t*u;
 }
 
+
+//- Steepest descent directions (unit, tangent to the sphere) leaving the
+//  kink a non-optimal candidate sits on: away from a face towards the
+//  other body's deepest point, off a side circle along the axis
+void descentDirections
+(
+    const Cylinder& A,
+    const Cylinder& B,
+    const Eigen::Vector3d& d,
+    const Candidate& k,
+    std::vector<Eigen::Vector3d>& out
+)
+{
+    out.clear();
+    const Eigen::Vector3d& n = k.normal;
+    auto push = [&](Eigen::Vector3d t)
+    {
+        t -= n.dot(t)*n;
+        const double len = t.norm();
+        if (len > 1e-12) out.push_back(t/len);
+    };
+    // the rest of the gradient besides P's own kink part: the other body's
+    // (fixed part of the) support point minus d
+    auto rest = [&](const Cylinder& O)
+    {
+        Eigen::Vector3d fixedPart, axialFree;
+        double radialFree;
+        supportSet(O, n, fixedPart, axialFree, radialFree);
+        return Eigen::Vector3d(fixedPart - d);
+    };
+    switch (k.stratum)
+    {
+        case Stratum::faceA: push(-rest(B)); break;
+        case Stratum::faceB: push(-rest(A)); break;
+        case Stratum::sideA: push(-A.axis.dot(rest(B))*A.axis); break;
+        case Stratum::sideB: push(-B.axis.dot(rest(A))*B.axis); break;
+        case Stratum::cross:
+        {
+            const Eigen::Vector3d tA = -A.axis.dot(rest(B))*A.axis;
+            const Eigen::Vector3d tB = -B.axis.dot(rest(A))*B.axis;
+            push(tA);
+            push(tB);
+            push(tA.normalized() + tB.normalized());
+            break;
+        }
+        default: break;
+    }
+}
+
 } // anonymous namespace
 
 
@@ -813,6 +863,20 @@ ContactGeometry cylinderCylinder
     g.converged = true;
     if (!done)
     {
+        // Leave the kink along its exact descent directions (the descent
+        // cone can be narrower than the probes of smoothMinimum)
+        std::vector<Eigen::Vector3d> dirs;
+        descentDirections(A, B, d, best, dirs);
+        const Candidate kink = best;
+        for (const Eigen::Vector3d& t : dirs)
+        {
+            for (double eps : {1e-4, 1e-3, 1e-2, 3e-2, 1e-1, 3e-1})
+            {
+                const Eigen::Vector3d m = (kink.normal + eps*t).normalized();
+                const double f = D.value(m);
+                if (f < best.depth) { best.normal = m; best.depth = f; best.stratum = Stratum::smooth; }
+            }
+        }
         smoothMinimum(D, gradTol, size, settings.maxIterations, true, best, iterations);
         if (best.depth < 0.0) return separated();
         if (best.stratum == Stratum::smooth)

@@ -468,7 +468,9 @@ TEST(CylinderContact, StaleWarmStartAtFlatContacts)
 
 
 // Random configurations: the depth is the brute-force minimum of the
-// closed-form depth function (never above it, at most 1e-6 r below it);
+// closed-form depth function (never above it, at most 1e-6 r below it),
+// cold and warm-started after a small move; (also passed with 2 x 1000
+// more cold cases, seeds 12 and 13);
 // the generic superquadric path (eps1 = 1e-4) agrees where its supports
 // are unique (rim against rim: the normal is well away from the axes and
 // their perpendicular planes) to the superquadric rounding, 1e-4 r.
@@ -479,7 +481,7 @@ TEST(CylinderContact, RandomPairsMatchBruteForceAndGeneric)
     std::normal_distribution<double> N(0.0, 1.0);
     NarrowPhaseSettings generic;
     generic.exactCylinders = false;
-    int tested = 0, compared = 0, iterSum = 0;
+    int tested = 0, compared = 0, iterSum = 0, warmTested = 0, warmIterSum = 0;
     for (int k = 0; k < 400; ++k)
     {
         const Matrix3d RA = Eigen::Quaterniond(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized()).toRotationMatrix();
@@ -521,6 +523,31 @@ TEST(CylinderContact, RandomPairsMatchBruteForceAndGeneric)
         iterSum += g.iterations;
         ++tested;
 
+        // the next step: B moved by 1 um and turned by 1e-3 rad; warm
+        // started from this normal, the same as cold and as brute force
+        if (k < 150)
+        {
+            const Vector3d axis = Vector3d(N(gen), N(gen), N(gen)).normalized();
+            const BodyPose B2
+            (
+                cyl, B.position + 1e-6*Vector3d(N(gen), N(gen), N(gen)).normalized(),
+                Eigen::AngleAxisd(1e-3, axis).toRotationMatrix()*RB
+            );
+            Vector3d n2;
+            const double ref2 = bruteForceDepth(A, B2, n2);
+            const ContactGeometry w = bodyBody(A, B2, &g.normal);
+            const ContactGeometry c = bodyBody(A, B2);
+            EXPECT_EQ(w.touching, ref2 > 0.0) << k;
+            if (ref2 > 0.0)
+            {
+                EXPECT_LE(w.overlap, ref2 + 1e-15) << k;
+                EXPECT_GE(w.overlap, ref2 - 1e-6*r) << k;
+                EXPECT_NEAR(w.overlap, c.overlap, 1e-12*r) << k;
+                warmIterSum += w.iterations;
+                ++warmTested;
+            }
+        }
+
         const Vector3d uA = RA.col(2), uB = RB.col(2);
         const double margin = 0.05;
         const bool rimRim = std::abs(uA.dot(g.normal)) > margin && std::abs(uB.dot(g.normal)) > margin
@@ -533,7 +560,9 @@ TEST(CylinderContact, RandomPairsMatchBruteForceAndGeneric)
         EXPECT_NEAR((s.point - g.point).norm(), 0.0, 1e-2*r) << k;
         ++compared;
     }
-    std::printf("random pairs: %d against brute force, %d against the generic path, mean %.1f iterations\n",
-                tested, compared, double(iterSum)/tested);
+    std::printf("random pairs: %d against brute force, %d against the generic path, mean %.1f iterations; "
+                "%d moved and warm-started, mean %.1f iterations\n",
+                tested, compared, double(iterSum)/tested, warmTested, double(warmIterSum)/std::max(1, warmTested));
+    EXPECT_GE(warmTested, 100);
     EXPECT_GE(compared, 30);
 }
