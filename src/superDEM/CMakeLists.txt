@@ -31,6 +31,7 @@ set(SUPERDEM_SOURCES
     src/NeighbourSearch.C
     src/BroadPhase.C
     src/NarrowPhase.C
+    src/CylinderContact.C
     src/ContactLaw.C
     src/DemSolver.C
     src/Insertion.C
@@ -43,6 +44,17 @@ target_include_directories(superDEM PUBLIC
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(superDEM PUBLIC Eigen3::Eigen)
 target_compile_options(superDEM PRIVATE -Wall -Wextra)
+
+# Optional OpenMP for the contact detection and the integration loops
+# (DemSolver::setThreads, OMP_NUM_THREADS); results do not depend on the
+# thread count. -DSUPERDEM_OPENMP=OFF builds a serial library.
+option(SUPERDEM_OPENMP "Use OpenMP threads in DemSolver if available" ON)
+if(SUPERDEM_OPENMP)
+    find_package(OpenMP)
+    if(OpenMP_CXX_FOUND)
+        target_link_libraries(superDEM PRIVATE OpenMP::OpenMP_CXX)
+    endif()
+endif()
 set_target_properties(superDEM PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 install(TARGETS superDEM
@@ -83,11 +95,13 @@ if(SUPERDEM_BUILD_TESTS)
         testIntegrator
         testNeighbourSearch
         testNarrowPhase
+        testCylinderContact
         testContactLaw
         testResting
         testStress
         testVolumeFraction
         testInsertion
+        testThreads
     )
     foreach(t ${SUPERDEM_TESTS})
         add_executable(${t} tests/${t}.C)

@@ -5,9 +5,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace superDEM
 {
@@ -39,8 +44,20 @@ DemSolver::DemSolver()
     time_(0.0),
     evaluation_(0),
     skin_(0.0),
-    lawCacheMaterials_(0)
+    lawCacheMaterials_(0),
+    threads_(0)
 {}
+
+
+int DemSolver::threads() const
+{
+#ifdef _OPENMP
+    if (threads_ > 0) return threads_;
+    return std::getenv("OMP_NUM_THREADS") ? omp_get_max_threads() : 1;
+#else
+    return 1;
+#endif
+}
 
 
 DemSolver::DemSolver(const ParticleSystem& system)
@@ -179,13 +196,13 @@ void DemSolver::applyContact
     const Eigen::Vector3d vI = p.velocity[i] + p.omega[i].cross(rI);
     Eigen::Vector3d vJ = Eigen::Vector3d::Zero();
     Eigen::Vector3d rJ = Eigen::Vector3d::Zero();
-    double rEff = contactRadius(i);
+    double rEff = radiusCache_[i];
     double mEff = massForContact(p, i);
     if (j >= 0)
     {
         rJ = g.point - p.position[j];
         vJ = p.velocity[j] + p.omega[j].cross(rJ);
-        rEff = effectiveRadius(rEff, contactRadius(j));
+        rEff = effectiveRadius(rEff, radiusCache_[j]);
         mEff = effectiveMass(mEff, massForContact(p, j));
     }
     if (!(mEff > 0.0)) return;   // two bodies of infinite mass
@@ -255,38 +272,94 @@ void DemSolver::updateLawCache()
 }
 
 
+void DemSolver::detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& rot) const
+{
+    const ParticleState& p = system_.particles();
+    const std::size_t i = t.i, j = t.j;
+    const Superquadric& si = system_.particleShape(i);
+    const Superquadric& sj = system_.particleShape(j);
+    t.narrow = false;
+    if (si.isSphere() && sj.isSphere())
+    {
+        t.geometry = sphereSphere(p.position[i], si.a(), p.position[j], sj.a());
+        return;
+    }
+    // Exact cylinder pairs skip the box test: last step's separating axis
+    // (one closed-form evaluation) rejects a separated pair faster
+    const bool exactPair = narrow_.exactCylinders && si.isCylinder() && sj.isCylinder();
+    if (exactPair)
+    {
+        t.hint = -1;
+        t.axis = -1;
+    }
+    else
+    {
+        OrientedBox bi, bj;
+        bi.centre = p.position[i];
+        bi.axes = rot[i];
+        bi.halfExtents = si.halfExtents();
+        bj.centre = p.position[j];
+        bj.axes = rot[j];
+        bj.halfExtents = sj.halfExtents();
+        t.hint = broad_.lastAxis(t.key);
+        t.axis = separatingAxis(bi, bj, t.hint);
+        if (t.axis >= 0) return;
+    }
+    // The history is only read here; it changes in the serial pass
+    const ContactRecord* found = history_.find(t.key);
+    const Eigen::Vector3d* warm = (found && live(*found)) ? &found->normal : nullptr;
+    t.geometry = bodyBody
+    (
+        BodyPose(si, p.position[i], rot[i]), BodyPose(sj, p.position[j], rot[j]), warm, narrow_
+    );
+    t.narrow = true;
+}
+
+
+void DemSolver::detectWall(ContactTask& t, const std::vector<Eigen::Matrix3d>& rot) const
+{
+    const ParticleState& p = system_.particles();
+    const Superquadric& si = system_.particleShape(t.i);
+    const PlaneWall& w = system_.walls()[t.j];
+    t.geometry = si.isSphere()
+      ? spherePlane(p.position[t.i], si.a(), w)
+      : bodyPlane(BodyPose(si, p.position[t.i], rot[t.i]), w, narrow_);
+}
+
+
 void DemSolver::computeForces(double dt)
 {
     ParticleState& p = system_.particles();
     const std::size_t n = p.size();
     stats_ = SolverStatistics();
     updateLawCache();
+    const int nThreads = threads();
 
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        p.force[i].setZero();
-        p.torque[i].setZero();
-    }
     ++evaluation_;
 
-    // ---- particle pairs
+    // ---- per particle: zero the contact loads, rotation matrices (none
+    // for all-sphere systems, which never read them), bounding radii
     rCache_.resize(n);
-    // Rotation matrices of this evaluation, once per particle (scratch, so
-    // the class layout and the ABI stay unchanged); none for all-sphere
-    // systems, which never read them
+    radiusCache_.resize(n);
     bool anyNonSphere = false;
     for (std::size_t i = 0; i < n && !anyNonSphere; ++i)
     {
         anyNonSphere = !system_.particleShape(i).isSphere();
     }
-    std::vector<Eigen::Matrix3d> rot(anyNonSphere ? n : 0);
-    double rMax = 0.0;
-    for (std::size_t i = 0; i < n; ++i)
+    rot_.resize(anyNonSphere ? n : 0);
+    const long nl = static_cast<long>(n);
+    for (long k = 0; k < nl; ++k)
     {
-        if (anyNonSphere) rot[i] = system_.rotation(i);
+        const std::size_t i = static_cast<std::size_t>(k);
+        p.force[i].setZero();
+        p.torque[i].setZero();
+        if (anyNonSphere) rot_[i] = system_.rotation(i);
         rCache_[i] = system_.particleShape(i).boundingRadius();
-        rMax = std::max(rMax, rCache_[i]);
+        radiusCache_[i] = contactRadius(i);
     }
+    double rMax = 0.0;
+    for (std::size_t i = 0; i < n; ++i) rMax = std::max(rMax, rCache_[i]);
+
     // A single particle has no pairs: no neighbour search at all
     if (n > 1)
     {
@@ -305,80 +378,133 @@ void DemSolver::computeForces(double dt)
     }
     broad_.beginStep();
 
-    for (const NeighbourSearch::Pair& pr : neighbours_.pairs())
+    // ---- the serial part of a pair task: OBB cache, history, law, sums
+    auto finishPair = [&](const ContactTask& t)
     {
-        const std::size_t i = pr.first, j = pr.second;
-        if (p.mode[i] != MotionMode::Free && p.mode[j] != MotionMode::Free) continue;
-        const double rij = rCache_[i] + rCache_[j];
-        if ((p.position[j] - p.position[i]).squaredNorm() > rij*rij) continue;
-        ++stats_.candidatePairs;
+        const std::size_t i = t.i, j = t.j;
+        const ContactGeometry& g = t.geometry;
         const Superquadric& si = system_.particleShape(i);
         const Superquadric& sj = system_.particleShape(j);
-        const std::uint64_t key = pairKey(i, j);
-
-        ContactGeometry g;
-        if (si.isSphere() && sj.isSphere())
+        ++stats_.candidatePairs;
+        if (!(si.isSphere() && sj.isSphere()))
         {
-            g = sphereSphere(p.position[i], si.a(), p.position[j], sj.a());
-        }
-        else
-        {
-            OrientedBox bi, bj;
-            bi.centre = p.position[i];
-            bi.axes = rot[i];
-            bi.halfExtents = si.halfExtents();
-            bj.centre = p.position[j];
-            bj.axes = rot[j];
-            bj.halfExtents = sj.halfExtents();
-            if (!broad_.mayTouch(key, bi, bj))
+            broad_.remember(t.key, t.hint, t.axis);
+            if (!t.narrow)
             {
                 ++stats_.obbRejected;
-                continue;
+                return;
             }
-            const ContactRecord* found = history_.find(key);
-            const Eigen::Vector3d* warm = (found && live(*found)) ? &found->normal : nullptr;
-            const BodyPose A(si, p.position[i], rot[i]);
-            const BodyPose B(sj, p.position[j], rot[j]);
-            g = bodyBody(A, B, warm, narrow_);
             if (!g.converged) ++stats_.notConverged;
             if (!g.touching)
             {
                 // Remember the normal for the warm start, no spring
-                ContactRecord& rec = history_[key];
+                ContactRecord& rec = history_[t.key];
                 rec.normal = g.normal;
                 rec.xi.setZero();
                 rec.touching = false;
                 rec.stamp = evaluation_;
             }
         }
-        if (!g.touching) continue;
+        if (!g.touching) return;
         ++stats_.particleContacts;
         stats_.maxRelativeOverlap = std::max
         (
             stats_.maxRelativeOverlap,
             g.overlap/std::min(minHalfLength(si), minHalfLength(sj))
         );
-        applyContact(i, static_cast<long>(j), 0, g, key, dt);
-    }
-
-    // ---- walls
+        applyContact(i, static_cast<long>(j), 0, g, t.key, dt);
+    };
+    auto finishWall = [&](const ContactTask& t)
+    {
+        const ContactGeometry& g = t.geometry;
+        if (!g.touching) return;
+        ++stats_.wallContacts;
+        stats_.maxRelativeOverlap = std::max
+        (
+            stats_.maxRelativeOverlap, g.overlap/minHalfLength(system_.particleShape(t.i))
+        );
+        applyContact(t.i, -1, t.j, g, t.key, dt);
+    };
+    auto makeTask = [](std::size_t i, std::size_t j, std::uint64_t key)
+    {
+        ContactTask t;
+        t.i = i;
+        t.j = j;
+        t.key = key;
+        t.hint = -1;
+        t.axis = -1;
+        t.narrow = false;
+        return t;
+    };
+    // One thread: detect and finish each task at once (the same order and
+    // the same bits as the parallel path: a task reads only its own
+    // history record, which no other task writes). Several: candidates
+    // (serial, cheap), detection (parallel), then the serial part in the
+    // serial order.
+    const bool fused = nThreads <= 1;
     const std::vector<PlaneWall>& walls = system_.walls();
+    pairTasks_.clear();
+    wallTasks_.clear();
+
+    // ---- candidates: bounding spheres overlap
+    for (const NeighbourSearch::Pair& pr : neighbours_.pairs())
+    {
+        const std::size_t i = pr.first, j = pr.second;
+        if (p.mode[i] != MotionMode::Free && p.mode[j] != MotionMode::Free) continue;
+        const double rij = rCache_[i] + rCache_[j];
+        if ((p.position[j] - p.position[i]).squaredNorm() > rij*rij) continue;
+        ContactTask t = makeTask(i, j, pairKey(i, j));
+        if (fused)
+        {
+            detectPair(t, rot_);
+            finishPair(t);
+        }
+        else
+        {
+            pairTasks_.push_back(t);
+        }
+    }
     for (std::size_t i = 0; i < n; ++i)
     {
         if (p.mode[i] != MotionMode::Free) continue;
-        const Superquadric& si = system_.particleShape(i);
         for (std::size_t w = 0; w < walls.size(); ++w)
         {
-            if (walls[w].signedDistance(p.position[i]) >= si.boundingRadius()) continue;
-            const ContactGeometry g = si.isSphere()
-              ? spherePlane(p.position[i], si.a(), walls[w])
-              : bodyPlane(BodyPose(si, p.position[i], rot[i]), walls[w], narrow_);
-            if (!g.touching) continue;
-            ++stats_.wallContacts;
-            stats_.maxRelativeOverlap =
-                std::max(stats_.maxRelativeOverlap, g.overlap/minHalfLength(si));
-            applyContact(i, -1, w, g, wallKey(i, w), dt);
+            if (walls[w].signedDistance(p.position[i]) >= rCache_[i]) continue;
+            ContactTask t = makeTask(i, w, wallKey(i, w));
+            if (fused)
+            {
+                detectWall(t, rot_);
+                finishWall(t);
+            }
+            else
+            {
+                wallTasks_.push_back(t);
+            }
         }
+    }
+
+    if (!fused)
+    {
+        // ---- detection (parallel): OBB test and narrow phase per task
+        const long nPairs = static_cast<long>(pairTasks_.size());
+        const long nWalls = static_cast<long>(wallTasks_.size());
+#ifdef _OPENMP
+        #pragma omp parallel num_threads(nThreads) if (nPairs + nWalls > 64)
+#endif
+        {
+#ifdef _OPENMP
+            #pragma omp for schedule(dynamic, 32) nowait
+#endif
+            for (long k = 0; k < nPairs; ++k) detectPair(pairTasks_[k], rot_);
+#ifdef _OPENMP
+            #pragma omp for schedule(dynamic, 32)
+#endif
+            for (long k = 0; k < nWalls; ++k) detectWall(wallTasks_[k], rot_);
+        }
+
+        // ---- history, law and force sums (serial, in the serial order)
+        for (const ContactTask& t : pairTasks_) finishPair(t);
+        for (const ContactTask& t : wallTasks_) finishWall(t);
     }
 
     // ---- forget pairs not seen in this evaluation
@@ -404,17 +530,22 @@ void DemSolver::advance(double dt, int nSubSteps)
     }
     ParticleState& p = system_.particles();
     const std::size_t n = p.size();
+    const long nl = static_cast<long>(n);
     for (int s = 0; s < nSubSteps; ++s)
     {
         if (!forcesValid_) computeForces(dt);
-        for (std::size_t i = 0; i < n; ++i)
+        // Per particle and cheap (0.1 us): serial, since every parallel
+        // region waits for all threads (see setThreads)
+        for (long k = 0; k < nl; ++k)
         {
+            const std::size_t i = static_cast<std::size_t>(k);
             Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt);
             Integrator::drift(p, i, dt);
         }
         computeForces(dt);
-        for (std::size_t i = 0; i < n; ++i)
+        for (long k = 0; k < nl; ++k)
         {
+            const std::size_t i = static_cast<std::size_t>(k);
             Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt);
         }
         time_ += dt;
@@ -472,6 +603,18 @@ DemSolver::ContactRecord& DemSolver::ContactTable::operator[](std::uint64_t key)
 
 
 DemSolver::ContactRecord* DemSolver::ContactTable::find(std::uint64_t key)
+{
+    if (keys_.empty()) return nullptr;
+    const std::size_t mask = keys_.size() - 1;
+    for (std::size_t s = slot(key);; s = (s + 1) & mask)
+    {
+        if (keys_[s] == key) return &recs_[s];
+        if (keys_[s] == emptyKey()) return nullptr;
+    }
+}
+
+
+const DemSolver::ContactRecord* DemSolver::ContactTable::find(std::uint64_t key) const
 {
     if (keys_.empty()) return nullptr;
     const std::size_t mask = keys_.size() - 1;

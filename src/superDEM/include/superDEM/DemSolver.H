@@ -18,11 +18,18 @@ Description
     Effective radius: the sphere radius for spheres, the volume-equivalent
     radius for any other shape (see README for why).
 
+    Threads (OpenMP builds, setThreads or OMP_NUM_THREADS; serial by
+    default): the candidates are listed serially, their box tests and
+    narrow phases run in parallel into the list, and the history, the law
+    and the force sums then run serially in list order, so the result is
+    the same bits for any thread count.
+
 Usage
     superDEM::DemSolver dem;                      // owns a ParticleSystem
     ... fill dem.system() (shapes, materials, walls, particles) ...
     dem.setGravity(Eigen::Vector3d(0, 0, -9.81));
     dem.setFluidDensity(1.2);
+    dem.setThreads(2);                            // optional
     double dt = dem.recommendedTimeStep(1.0);     // impact speed 1 m/s
     // every CFD step:
     for (i...) dem.setExternalForceTorque(i, Ffluid[i], Tfluid[i]);
@@ -122,6 +129,20 @@ public:
         void setLimitAttraction(bool on) { limitAttraction_ = on; }
 
         NarrowPhaseSettings& narrowPhaseSettings() { return narrow_; }
+
+        //- Threads for the contact detection and the integration (OpenMP
+        //  builds only): 0 (default) = OMP_NUM_THREADS if it is set, else
+        //  1. Serial unless asked for: threads wait for each other several
+        //  times per step, and on a shared machine a thread that lost its
+        //  core stalls the others (a 2-thread run next to one busy process
+        //  was 60x slower than serial). Results do not depend on it:
+        //  the narrow phases run in parallel into a per-pair list, and
+        //  the history, the law and the force sums run serially in the
+        //  serial order, so any thread count gives the same bits.
+        void setThreads(int n) { threads_ = n > 0 ? n : 0; }
+
+        //- Threads used by the next force evaluation (1 without OpenMP)
+        int threads() const;
 
 
     // Coupling interface
@@ -232,6 +253,10 @@ private:
         //- The record of key, or nullptr
         ContactRecord* find(std::uint64_t key);
 
+        //- The record of key, or nullptr (read-only; several threads may
+        //  search at once while nobody inserts)
+        const ContactRecord* find(std::uint64_t key) const;
+
         //- Keep only the records with the given stamp
         void purge(std::uint64_t stamp);
 
@@ -267,6 +292,30 @@ private:
     static std::uint64_t pairKey(std::size_t i, std::size_t j);
     static std::uint64_t wallKey(std::size_t i, std::size_t w);
 
+    //- One particle pair or particle-wall candidate of a force
+    //  evaluation; the geometry is filled by the (parallel) detection
+    struct ContactTask
+    {
+        std::size_t i;
+        //- Second particle, or the wall index for a wall task
+        std::size_t j;
+        std::uint64_t key;
+        //- Cached OBB axis given to the test, and the separating axis
+        //  found (-1: boxes overlap; not used for sphere pairs and walls)
+        int hint;
+        int axis;
+        //- True if the narrow phase ran (not sphere-sphere, not OBB-rejected)
+        bool narrow;
+        ContactGeometry geometry;
+    };
+
+    //- Detection of one pair task (thread-safe: reads the state, the
+    //  history and the OBB cache, writes only the task)
+    void detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& rot) const;
+
+    //- Detection of one wall task (thread-safe)
+    void detectWall(ContactTask& t, const std::vector<Eigen::Matrix3d>& rot) const;
+
     //- Apply the law for a detected contact between i and j (j < 0: wall w)
     void applyContact
     (
@@ -293,6 +342,8 @@ private:
     double time_;
     std::vector<Eigen::Vector3d> xCache_;
     std::vector<double> rCache_;
+    //- contactRadius() per particle for the current evaluation
+    std::vector<double> radiusCache_;
 
     //- Verlet list: positions at the last neighbour build and its skin;
     //  the list is rebuilt once a particle has moved skin/2 (pairs are
@@ -308,6 +359,16 @@ private:
 
     //- Refresh lawCache_
     void updateLawCache();
+
+    //- Thread count setting (0: OpenMP default)
+    int threads_;
+
+    //- Candidates of the current evaluation (kept to reuse the storage)
+    std::vector<ContactTask> pairTasks_;
+    std::vector<ContactTask> wallTasks_;
+
+    //- Rotation matrices of the current evaluation
+    std::vector<Eigen::Matrix3d> rot_;
 };
 
 } // End namespace superDEM
