@@ -584,9 +584,9 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     virtualMass_(2),
     maxParticleCo_(0.5),
     maxSubSteps_(1000),
-    vtkSegments_(16),
     anyMoving_(false),
     anyFree_(false),
+    vtkSegments_(16),
     steadyTolerance_(0),
     steadyWindow_(0)
 {
