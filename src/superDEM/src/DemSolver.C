@@ -35,6 +35,7 @@ inline double massForContact(const ParticleState& p, std::size_t i)
 
 DemSolver::DemSolver()
 :
+    evaluation_(0),
     system_(),
     gravity_(Eigen::Vector3d::Zero()),
     fluidDensity_(0.0),
@@ -42,7 +43,6 @@ DemSolver::DemSolver()
     stats_(),
     forcesValid_(false),
     time_(0.0),
-    evaluation_(0),
     skin_(0.0),
     lawCacheMaterials_(0),
     threads_(0)
