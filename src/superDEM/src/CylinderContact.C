@@ -164,10 +164,18 @@ public:
     PairDepth(const Cylinder& A, const Cylinder& B)
     :
         A_(A), B_(B), d_(B.centre - A.centre),
+        roundOff_
+        (
+            8.0*std::numeric_limits<double>::epsilon()
+           *(A.radius + A.halfLength + B.radius + B.halfLength + d_.lpNorm<1>())
+        ),
         lastNormal_(Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()))
     {}
 
     const Eigen::Vector3d& centreLine() const { return d_; }
+
+    //- Bound on the round-off of value(n): a decrease below it is noise
+    double roundOff() const { return roundOff_; }
 
     //- delta(n) for unit n
     double value(const Eigen::Vector3d& n) const
@@ -272,6 +280,7 @@ private:
     const Cylinder& A_;
     const Cylinder& B_;
     const Eigen::Vector3d d_;
+    const double roundOff_;
     //- Cache of the last value(n, G)
     mutable Local localA_, localB_;
     mutable Eigen::Vector3d lastNormal_;
@@ -411,6 +420,18 @@ bool circleMinimum
         const double f2 = D.curvature(n, tau, tau) - f;
         double step = f2 > 1e-6*std::abs(f1) ? -f1/f2 : -signOf(f1)*0.1;
         step = std::max(-0.3, std::min(0.3, step));
+        // No step along tau lowers delta by more than |f1 step| (to first
+        // order): below the round-off of delta a line search compares
+        // noise (eight evaluations for nothing). Take the Newton step
+        // unless delta visibly rises (f1 is still accurate there), and stop.
+        if (std::abs(f1*step) <= D.roundOff())
+        {
+            const Eigen::Vector3d m = (n + step*tau).normalized();
+            Eigen::Vector3d Gm;
+            const double fm = D.value(m, Gm);
+            if (f2 > 0.0 && fm <= f + D.roundOff()) { n = m; f = fm; }
+            break;
+        }
         bool accepted = false;
         for (int ls = 0; ls < 8; ++ls)
         {
@@ -493,6 +514,21 @@ bool smoothMinimum
         if (!step.allFinite()) step = -grad/size;
         if (step.norm() > 0.3) step *= 0.3/step.norm();
         const double slope = grad.dot(step);
+        // A decrease below the round-off of delta is noise (as in
+        // circleMinimum): the Newton step once, unless delta visibly rises
+        if (std::abs(slope) <= D.roundOff())
+        {
+            const Eigen::Vector3d m = (n + step(0)*t1 + step(1)*t2).normalized();
+            Eigen::Vector3d Gm;
+            const double fm = D.value(m, Gm);
+            if (fm <= f + D.roundOff())
+            {
+                n = m; f = fm;
+                const Eigen::Vector3d u1 = n.unitOrthogonal(), u2 = n.cross(u1);
+                converged = Eigen::Vector2d(u1.dot(Gm), u2.dot(Gm)).norm() <= gradTol;
+            }
+            break;
+        }
         double alpha = 1.0;
         bool accepted = false;
         for (int ls = 0; ls < 8; ++ls)
