@@ -393,11 +393,17 @@ bool optimal
 
 
 //- Minimise delta along the great circle perpendicular to pole (1-D
-//  Newton with a safeguard), starting at the projection of n0
+//  Newton with a safeguard), starting at the projection of n0. The circle
+//  crosses the side kink of the other body (other: nullptr when parallel)
+//  at +-(pole x axis), where delta has a corner: a Newton step across it
+//  first tries the corner and ends there if the corner is lower and a
+//  minimum along the circle (crossed sides), instead of halving the step
+//  eight times against the corner.
 bool circleMinimum
 (
     const PairDepth& D,
     const Eigen::Vector3d& pole,
+    const Cylinder* other,
     const Eigen::Vector3d& n0,
     double gradTol,
     int maxIterations,
@@ -431,6 +437,32 @@ bool circleMinimum
             const double fm = D.value(m, Gm);
             if (f2 > 0.0 && fm <= f + D.roundOff()) { n = m; f = fm; }
             break;
+        }
+        if (other)
+        {
+            const Eigen::Vector3d& v = other->axis;
+            const Eigen::Vector3d m = n + step*tau;
+            const double vn = v.dot(n), vm = v.dot(m);
+            if ((vn < 0.0) != (vm < 0.0) && vn != 0.0 && vm != 0.0)
+            {
+                Eigen::Vector3d corner = pole.cross(v).normalized();
+                if (corner.dot(n + m) < 0.0) corner = -corner;
+                Eigen::Vector3d Gc;
+                const double fc = D.value(corner, Gc);
+                // Minimum along the circle: the one-sided slopes
+                // tc.(G without the other's axial part) -+ l |v.tc| have
+                // opposite signs (the axial part at the corner is l sgn v)
+                const Eigen::Vector3d tc = pole.cross(corner);
+                const double vt = v.dot(tc);
+                const double axial = (v.dot(corner) < 0.0 ? -other->halfLength : other->halfLength)*vt;
+                const double smoothSlope = tc.dot(Gc) - axial;
+                if (fc < f && std::abs(smoothSlope) <= other->halfLength*std::abs(vt))
+                {
+                    out.normal = corner;
+                    out.depth = fc;
+                    return true;
+                }
+            }
         }
         bool accepted = false;
         for (int ls = 0; ls < 8; ++ls)
@@ -838,8 +870,9 @@ ContactGeometry cylinderCylinder
         if (w.stratum == Stratum::sideA || w.stratum == Stratum::sideB)
         {
             const Eigen::Vector3d& pole = w.stratum == Stratum::sideA ? A.axis : B.axis;
+            const Cylinder* other = parallel ? nullptr : (w.stratum == Stratum::sideA ? &B : &A);
             const Stratum st = w.stratum;
-            refined = circleMinimum(D, pole, w.normal, gradTol, settings.maxIterations, w, iterations);
+            refined = circleMinimum(D, pole, other, w.normal, gradTol, settings.maxIterations, w, iterations);
             if (refined)
             {
                 w.stratum = parallel ? st : classify(A, B, w.normal);
@@ -876,11 +909,12 @@ ContactGeometry cylinderCylinder
         for (int which = 0; which < (parallel ? 1 : 2); ++which)
         {
             const Eigen::Vector3d& pole = which == 0 ? A.axis : B.axis;
+            const Cylinder* other = parallel ? nullptr : (which == 0 ? &B : &A);
             k.stratum = which == 0 ? Stratum::sideA : Stratum::sideB;
             if
             (
-                circleMinimum(D, pole, start, gradTol, settings.maxIterations, k, iterations)
-             || circleMinimum(D, pole, d, gradTol, settings.maxIterations, k, iterations)
+                circleMinimum(D, pole, other, start, gradTol, settings.maxIterations, k, iterations)
+             || circleMinimum(D, pole, other, d, gradTol, settings.maxIterations, k, iterations)
             )
             {
                 if (k.depth < best.depth) best = k;
