@@ -132,10 +132,15 @@ Eigen::Vector3d DemSolver::totalTorque(std::size_t i) const
 }
 
 
+double DemSolver::contactRadius(const Superquadric& s)
+{
+    return s.isSphere() ? s.a() : 0.5*s.volumeEquivalentDiameter();
+}
+
+
 double DemSolver::contactRadius(std::size_t i) const
 {
-    const Superquadric& s = system_.particleShape(i);
-    return s.isSphere() ? s.a() : 0.5*s.volumeEquivalentDiameter();
+    return contactRadius(system_.particleShape(i));
 }
 
 
@@ -347,6 +352,14 @@ void DemSolver::computeForces(double dt)
         anyNonSphere = !system_.particleShape(i).isSphere();
     }
     rot_.resize(anyNonSphere ? n : 0);
+    // Radii per shape: the volume-equivalent one costs a cbrt and more
+    shapeRadius_.resize(system_.nShapes());
+    shapeContactRadius_.resize(system_.nShapes());
+    for (std::size_t s = 0; s < system_.nShapes(); ++s)
+    {
+        shapeRadius_[s] = system_.shape(static_cast<int>(s)).boundingRadius();
+        shapeContactRadius_[s] = contactRadius(system_.shape(static_cast<int>(s)));
+    }
     const long nl = static_cast<long>(n);
     for (long k = 0; k < nl; ++k)
     {
@@ -354,8 +367,8 @@ void DemSolver::computeForces(double dt)
         p.force[i].setZero();
         p.torque[i].setZero();
         if (anyNonSphere) rot_[i] = system_.rotation(i);
-        rCache_[i] = system_.particleShape(i).boundingRadius();
-        radiusCache_[i] = contactRadius(i);
+        rCache_[i] = shapeRadius_[p.shape[i]];
+        radiusCache_[i] = shapeContactRadius_[p.shape[i]];
     }
     double rMax = 0.0;
     for (std::size_t i = 0; i < n; ++i) rMax = std::max(rMax, rCache_[i]);
@@ -543,10 +556,20 @@ void DemSolver::advance(double dt, int nSubSteps)
             Integrator::drift(p, i, dt);
         }
         computeForces(dt);
+        // (rot_: the rotations of these orientations, when computeForces
+        // needed them)
+        const bool haveRotations = rot_.size() == n;
         for (long k = 0; k < nl; ++k)
         {
             const std::size_t i = static_cast<std::size_t>(k);
-            Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt);
+            if (haveRotations)
+            {
+                Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt, rot_[i]);
+            }
+            else
+            {
+                Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt);
+            }
         }
         time_ += dt;
     }

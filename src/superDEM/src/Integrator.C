@@ -19,13 +19,20 @@ Eigen::Quaterniond Integrator::rotationQuaternion(const Eigen::Vector3d& theta)
 }
 
 
-void Integrator::kick
+namespace
+{
+
+//- The kick; R evaluated only for a free anisotropic body (rotation(): a
+//  callable returning rotationMatrix(p.orientation[i]))
+template<class Rotation>
+inline void kickWith
 (
     ParticleState& p,
     std::size_t i,
     const Eigen::Vector3d& F,
     const Eigen::Vector3d& T,
-    double h
+    double h,
+    const Rotation& rotation
 )
 {
     switch (p.mode[i])
@@ -51,10 +58,44 @@ void Integrator::kick
         return;
     }
     // Angular momentum kick in the body frame: I dw_b = h R^T T
-    const Eigen::Matrix3d R = rotationMatrix(p.orientation[i]);
+    const Eigen::Matrix3d& R = rotation();
     Eigen::Vector3d wb = R.transpose()*p.omega[i];
     wb += (h*(R.transpose()*T)).cwiseQuotient(p.inertia[i]);
     p.omega[i] = R*wb;
+}
+
+} // anonymous namespace
+
+
+void Integrator::kick
+(
+    ParticleState& p,
+    std::size_t i,
+    const Eigen::Vector3d& F,
+    const Eigen::Vector3d& T,
+    double h
+)
+{
+    Eigen::Matrix3d R;
+    kickWith
+    (
+        p, i, F, T, h,
+        [&]() -> const Eigen::Matrix3d& { R = rotationMatrix(p.orientation[i]); return R; }
+    );
+}
+
+
+void Integrator::kick
+(
+    ParticleState& p,
+    std::size_t i,
+    const Eigen::Vector3d& F,
+    const Eigen::Vector3d& T,
+    double h,
+    const Eigen::Matrix3d& R
+)
+{
+    kickWith(p, i, F, T, h, [&]() -> const Eigen::Matrix3d& { return R; });
 }
 
 

@@ -329,6 +329,9 @@ private:
 
     OrientedBox box(std::size_t i) const;
 
+    //- Effective contact radius of a shape
+    static double contactRadius(const Superquadric& s);
+
     ParticleSystem system_;
     Eigen::Vector3d gravity_;
     double fluidDensity_;
@@ -344,6 +347,9 @@ private:
     std::vector<double> rCache_;
     //- contactRadius() per particle for the current evaluation
     std::vector<double> radiusCache_;
+    //- Bounding and contact radius per shape (filled per evaluation)
+    std::vector<double> shapeRadius_;
+    std::vector<double> shapeContactRadius_;
 
     //- Verlet list: positions at the last neighbour build and its skin;
     //  the list is rebuilt once a particle has moved skin/2 (pairs are

@@ -57,6 +57,18 @@ public:
         double h
     );
 
+    //- kick with R = rotationMatrix(p.orientation[i]) already at hand
+    //  (the same result, without recomputing it)
+    static void kick
+    (
+        ParticleState& p,
+        std::size_t i,
+        const Eigen::Vector3d& F,
+        const Eigen::Vector3d& T,
+        double h,
+        const Eigen::Matrix3d& R
+    );
+
     //- Position and orientation update over dt (torque-free rotation)
     static void drift(ParticleState& p, std::size_t i, double dt);
 
