@@ -45,7 +45,8 @@ DemSolver::DemSolver()
     time_(0.0),
     skin_(0.0),
     lawCacheMaterials_(0),
-    threads_(0)
+    threads_(0),
+    rotationsCurrent_(false)
 {}
 
 
@@ -351,6 +352,8 @@ void DemSolver::computeForces(double dt)
     {
         anyNonSphere = !system_.particleShape(i).isSphere();
     }
+    const bool rotationsCurrent = rotationsCurrent_ && rot_.size() == (anyNonSphere ? n : 0);
+    rotationsCurrent_ = false;
     rot_.resize(anyNonSphere ? n : 0);
     // Radii per shape: the volume-equivalent one costs a cbrt and more
     shapeRadius_.resize(system_.nShapes());
@@ -366,7 +369,7 @@ void DemSolver::computeForces(double dt)
         const std::size_t i = static_cast<std::size_t>(k);
         p.force[i].setZero();
         p.torque[i].setZero();
-        if (anyNonSphere) rot_[i] = system_.rotation(i);
+        if (anyNonSphere && !rotationsCurrent) rot_[i] = system_.rotation(i);
         rCache_[i] = shapeRadius_[p.shape[i]];
         radiusCache_[i] = shapeContactRadius_[p.shape[i]];
     }
@@ -549,11 +552,29 @@ void DemSolver::advance(double dt, int nSubSteps)
         if (!forcesValid_) computeForces(dt);
         // Per particle and cheap (0.1 us): serial, since every parallel
         // region waits for all threads (see setThreads)
-        for (long k = 0; k < nl; ++k)
+        // Rotations (non-sphere systems): one per particle for the kick
+        // and the drift, which returns that of the new orientation for
+        // computeForces and the closing kick
+        if (rot_.size() == n && n > 0)
         {
-            const std::size_t i = static_cast<std::size_t>(k);
-            Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt);
-            Integrator::drift(p, i, dt);
+            for (long k = 0; k < nl; ++k)
+            {
+                const std::size_t i = static_cast<std::size_t>(k);
+                Eigen::Matrix3d& R = rot_[i];
+                R = system_.rotation(i);
+                Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt, R);
+                Integrator::drift(p, i, dt, R);
+            }
+            rotationsCurrent_ = true;
+        }
+        else
+        {
+            for (long k = 0; k < nl; ++k)
+            {
+                const std::size_t i = static_cast<std::size_t>(k);
+                Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt);
+                Integrator::drift(p, i, dt);
+            }
         }
         computeForces(dt);
         // (rot_: the rotations of these orientations, when computeForces

@@ -113,7 +113,26 @@ int Integrator::freeRotation
         q = (rotationQuaternion(dt*omegaWorld)*q).normalized();
         return 0;
     }
-    const Eigen::Matrix3d R = rotationMatrix(q);
+    Eigen::Matrix3d R = rotationMatrix(q);
+    return freeRotation(q, omegaWorld, I, dt, R);
+}
+
+
+int Integrator::freeRotation
+(
+    Eigen::Quaterniond& q,
+    Eigen::Vector3d& omegaWorld,
+    const Eigen::Vector3d& I,
+    double dt,
+    Eigen::Matrix3d& R
+)
+{
+    if (I(0) == I(1) && I(1) == I(2))
+    {
+        q = (rotationQuaternion(dt*omegaWorld)*q).normalized();
+        R = rotationMatrix(q);
+        return 0;
+    }
     const Eigen::Vector3d pi0 = I.cwiseProduct(R.transpose()*omegaWorld);
     const double scale = pi0.norm();
     if (scale == 0.0) return 0;
@@ -133,7 +152,8 @@ int Integrator::freeRotation
 
     // Body-frame increment: q1 = q0 * exp(dt wm / 2)
     q = (q*rotationQuaternion(dt*wm)).normalized();
-    omegaWorld = rotationMatrix(q)*pi1.cwiseQuotient(I);
+    R = rotationMatrix(q);
+    omegaWorld = R*pi1.cwiseQuotient(I);
     return it + 1;
 }
 
@@ -156,6 +176,19 @@ void Integrator::drift(ParticleState& p, std::size_t i, double dt)
     }
     p.position[i] += dt*p.velocity[i];
     freeRotation(p.orientation[i], p.omega[i], p.inertia[i], dt);
+}
+
+
+void Integrator::drift(ParticleState& p, std::size_t i, double dt, Eigen::Matrix3d& R)
+{
+    if (p.mode[i] != MotionMode::Free)
+    {
+        drift(p, i, dt);
+        R = rotationMatrix(p.orientation[i]);
+        return;
+    }
+    p.position[i] += dt*p.velocity[i];
+    freeRotation(p.orientation[i], p.omega[i], p.inertia[i], dt, R);
 }
 
 } // End namespace superDEM

@@ -375,6 +375,9 @@ private:
 
     //- Rotation matrices of the current evaluation
     std::vector<Eigen::Matrix3d> rot_;
+    //- True when rot_ already holds the rotations of the current
+    //  orientations (advance() fills it in the drift; computeForces resets)
+    bool rotationsCurrent_;
 };
 
 } // End namespace superDEM

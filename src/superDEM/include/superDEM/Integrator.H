@@ -72,6 +72,10 @@ public:
     //- Position and orientation update over dt (torque-free rotation)
     static void drift(ParticleState& p, std::size_t i, double dt);
 
+    //- drift with R = rotationMatrix(p.orientation[i]) given, returned as
+    //  the rotation of the new orientation (the same result)
+    static void drift(ParticleState& p, std::size_t i, double dt, Eigen::Matrix3d& R);
+
     //- Torque-free rigid-body rotation over dt by the implicit midpoint rule
     //  in the body frame. q: body -> world; omegaWorld updated in place;
     //  I: principal moments. Returns the number of fixed-point iterations.
@@ -81,6 +85,17 @@ public:
         Eigen::Vector3d& omegaWorld,
         const Eigen::Vector3d& I,
         double dt
+    );
+
+    //- freeRotation with R = rotationMatrix(q) given, returned as the
+    //  rotation of the new q (the same result)
+    static int freeRotation
+    (
+        Eigen::Quaterniond& q,
+        Eigen::Vector3d& omegaWorld,
+        const Eigen::Vector3d& I,
+        double dt,
+        Eigen::Matrix3d& R
     );
 
     //- Quaternion of the rotation by the vector theta (axis * angle)
