@@ -566,3 +566,35 @@ TEST(CylinderContact, RandomPairsMatchBruteForceAndGeneric)
     EXPECT_GE(warmTested, 100);
     EXPECT_GE(compared, 30);
 }
+
+
+// Crossed lying cylinders warm-started from a normal tilted slightly off
+// the crossing direction (on A's side circle, as after a small move): the
+// circle search stops on the corner where it meets B's side, with the
+// cold-start depth and normal, instead of halving its step against it
+TEST(CylinderContact, CrossedSidesWarmStartEndsOnTheCorner)
+{
+    const Superquadric cyl = bedCylinder();
+    const Vector3d x0(0.01, 0.02, 0.03);
+    const double dl = 2e-5;
+    const BodyPose A(cyl, x0, axisToX());
+    for (double skew : {0.3, 0.9, 1.5707963})
+    {
+        const Matrix3d RB = Eigen::AngleAxisd(skew, Vector3d::UnitZ()).toRotationMatrix()*axisToX();
+        const BodyPose B(cyl, x0 + Vector3d(1e-3, -5e-4, 2*r - dl), RB);
+        const ContactGeometry cold = bodyBody(A, B);
+        ASSERT_TRUE(cold.touching);
+        EXPECT_NEAR(cold.overlap, dl, 1e-15);
+        for (double tilt : {1e-6, 1e-5, 1e-4})
+        {
+            // rotate about A's axis: stays on A's side circle, off B's
+            const Vector3d warm = Eigen::AngleAxisd(tilt, Vector3d::UnitX()).toRotationMatrix()*Vector3d::UnitZ();
+            const ContactGeometry g = bodyBody(A, B, &warm);
+            ASSERT_TRUE(g.touching) << skew << " " << tilt;
+            EXPECT_NEAR(g.overlap, cold.overlap, 1e-15) << skew << " " << tilt;
+            EXPECT_NEAR((g.normal - cold.normal).norm(), 0.0, 1e-12) << skew << " " << tilt;
+            EXPECT_NEAR((g.point - cold.point).norm(), 0.0, 1e-12) << skew << " " << tilt;
+            EXPECT_LE(g.iterations, 2) << skew << " " << tilt;
+        }
+    }
+}

@@ -170,3 +170,46 @@ TEST(Integrator, FixedAndPrescribedParticles)
     EXPECT_EQ(p.velocity[2], vP);
     EXPECT_EQ(p.omega[2], wP);
 }
+
+
+// The overloads that take the rotation matrix (DemSolver::advance computes
+// one per particle and step for the kick and the drift) give the same bits
+// as the plain ones, and the drift returns the rotation of the new
+// orientation
+TEST(Integrator, RotationOverloadsGiveTheSameBits)
+{
+    ParticleSystem ps;
+    const int rod = ps.addShape(Superquadric(3.05e-3, 3.05e-3, 3.1e-3, 1e-4, 1.0));
+    const int box = ps.addShape(Superquadric(0.01, 0.02, 0.03, 0.5, 0.8));
+    const int ball = ps.addShape(Superquadric::sphere(0.01));
+    const int m = ps.materials().addMaterial(Material(1000.0, 1e7, 0.3));
+    ps.materials().setPair(m, m, 0.5, 0.4);
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(0.7, Vector3d(1, 2, 3).normalized()));
+    const Vector3d v(0.1, -0.2, 0.3), w(3.0, -1.0, 2.0);
+    ps.addParticle(rod, m, Vector3d::Zero(), q, v, w);
+    ps.addParticle(box, m, Vector3d::Zero(), q, v, w);
+    ps.addParticle(ball, m, Vector3d::Zero(), q, v, w);
+    ps.addParticle(box, m, Vector3d::Zero(), q, v, w, MotionMode::Prescribed);
+    ParticleState plain = ps.particles(), reuse = ps.particles();
+    const Vector3d F(1e-3, 2e-3, -3e-3), T(2e-6, -1e-6, 5e-7);
+    const double dt = 1e-4;
+    for (std::size_t i = 0; i < plain.size(); ++i)
+    {
+        for (int s = 0; s < 20; ++s)
+        {
+            Integrator::kick(plain, i, F, T, 0.5*dt);
+            Integrator::drift(plain, i, dt);
+            Integrator::kick(plain, i, F, T, 0.5*dt);
+
+            Eigen::Matrix3d R = rotationMatrix(reuse.orientation[i]);
+            Integrator::kick(reuse, i, F, T, 0.5*dt, R);
+            Integrator::drift(reuse, i, dt, R);
+            EXPECT_EQ(R, rotationMatrix(reuse.orientation[i])) << i;
+            Integrator::kick(reuse, i, F, T, 0.5*dt, R);
+        }
+        EXPECT_EQ(plain.position[i], reuse.position[i]) << i;
+        EXPECT_EQ(plain.velocity[i], reuse.velocity[i]) << i;
+        EXPECT_EQ(plain.omega[i], reuse.omega[i]) << i;
+        EXPECT_EQ(plain.orientation[i].coeffs(), reuse.orientation[i].coeffs()) << i;
+    }
+}
