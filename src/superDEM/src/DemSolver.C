@@ -181,20 +181,15 @@ OrientedBox DemSolver::box(std::size_t i) const
 }
 
 
-void DemSolver::applyContact
-(
-    std::size_t i,
-    long j,
-    std::size_t wall,
-    const ContactGeometry& g,
-    std::uint64_t key,
-    double dt
-)
+void DemSolver::applyContact(const ContactTask& t, bool wallContact, double dt)
 {
     ParticleState& p = system_.particles();
+    const std::size_t i = t.i;
+    const long j = wallContact ? -1 : static_cast<long>(t.j);
+    const ContactGeometry& g = t.geometry;
 
     const int matI = p.material[i];
-    const int matJ = (j >= 0) ? p.material[j] : system_.walls()[wall].material;
+    const int matJ = (j >= 0) ? p.material[j] : system_.walls()[t.j].material;
     const HertzMindlinParameters& prm = lawCache_[matI*lawCacheMaterials_ + matJ];
     if (std::isnan(prm.youngsModulus)) system_.materials().pair(matI, matJ);  // throws
 
@@ -213,7 +208,7 @@ void DemSolver::applyContact
     }
     if (!(mEff > 0.0)) return;   // two bodies of infinite mass
 
-    ContactRecord& rec = history_[key];
+    ContactRecord& rec = history_.at(t.slot, t.key);
     if (!live(rec) || !rec.touching) rec.xi.setZero();
     rec.touching = true;
     rec.stamp = evaluation_;
@@ -312,7 +307,9 @@ void DemSolver::detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& r
         if (t.axis >= 0) return;
     }
     // The history is only read here; it changes in the serial pass
-    const ContactRecord* found = history_.find(t.key);
+    t.slot = history_.findSlot(t.key);
+    const ContactRecord* found =
+        t.slot < history_.capacity() ? &history_.record(t.slot) : nullptr;
     const Eigen::Vector3d* warm = (found && live(*found)) ? &found->normal : nullptr;
     t.geometry = bodyBody
     (
@@ -414,7 +411,7 @@ void DemSolver::computeForces(double dt)
             if (!g.touching)
             {
                 // Remember the normal for the warm start, no spring
-                ContactRecord& rec = history_[t.key];
+                ContactRecord& rec = history_.at(t.slot, t.key);
                 rec.normal = g.normal;
                 rec.xi.setZero();
                 rec.touching = false;
@@ -428,7 +425,7 @@ void DemSolver::computeForces(double dt)
             stats_.maxRelativeOverlap,
             g.overlap/std::min(minHalfLength(si), minHalfLength(sj))
         );
-        applyContact(i, static_cast<long>(j), 0, g, t.key, dt);
+        applyContact(t, false, dt);
     };
     auto finishWall = [&](const ContactTask& t)
     {
@@ -439,7 +436,7 @@ void DemSolver::computeForces(double dt)
         (
             stats_.maxRelativeOverlap, g.overlap/minHalfLength(system_.particleShape(t.i))
         );
-        applyContact(t.i, -1, t.j, g, t.key, dt);
+        applyContact(t, true, dt);
     };
     auto makeTask = [](std::size_t i, std::size_t j, std::uint64_t key)
     {
@@ -447,6 +444,7 @@ void DemSolver::computeForces(double dt)
         t.i = i;
         t.j = j;
         t.key = key;
+        t.slot = ~static_cast<std::size_t>(0);   // unknown
         t.hint = -1;
         t.axis = -1;
         t.narrow = false;
@@ -654,6 +652,18 @@ DemSolver::ContactRecord* DemSolver::ContactTable::find(std::uint64_t key)
     {
         if (keys_[s] == key) return &recs_[s];
         if (keys_[s] == emptyKey()) return nullptr;
+    }
+}
+
+
+std::size_t DemSolver::ContactTable::findSlot(std::uint64_t key) const
+{
+    if (keys_.empty()) return 0;
+    const std::size_t mask = keys_.size() - 1;
+    for (std::size_t s = slot(key);; s = (s + 1) & mask)
+    {
+        if (keys_[s] == key) return s;
+        if (keys_[s] == emptyKey()) return keys_.size();
     }
 }
 

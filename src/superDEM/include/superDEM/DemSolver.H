@@ -253,6 +253,16 @@ private:
         //- The record of key, or nullptr
         ContactRecord* find(std::uint64_t key);
 
+        //- The slot of key, or capacity() if absent (read-only, as find)
+        std::size_t findSlot(std::uint64_t key) const;
+
+        //- The record of key: at slot if it still holds key (a slot from
+        //  findSlot, or capacity() for unknown), else operator[]
+        ContactRecord& at(std::size_t slot, std::uint64_t key)
+        {
+            return (slot < keys_.size() && keys_[slot] == key) ? recs_[slot] : (*this)[key];
+        }
+
         //- The record of key, or nullptr (read-only; several threads may
         //  search at once while nobody inserts)
         const ContactRecord* find(std::uint64_t key) const;
@@ -300,6 +310,8 @@ private:
         //- Second particle, or the wall index for a wall task
         std::size_t j;
         std::uint64_t key;
+        //- History slot found by the detection (ContactTable::at checks it)
+        std::size_t slot;
         //- Cached OBB axis given to the test, and the separating axis
         //  found (-1: boxes overlap; not used for sphere pairs and walls)
         int hint;
@@ -316,16 +328,9 @@ private:
     //- Detection of one wall task (thread-safe)
     void detectWall(ContactTask& t, const std::vector<Eigen::Matrix3d>& rot) const;
 
-    //- Apply the law for a detected contact between i and j (j < 0: wall w)
-    void applyContact
-    (
-        std::size_t i,
-        long j,
-        std::size_t wall,
-        const ContactGeometry& g,
-        std::uint64_t key,
-        double dt
-    );
+    //- Apply the law for the detected contact of task t (a particle pair,
+    //  or with wall t.j)
+    void applyContact(const ContactTask& t, bool wallContact, double dt);
 
     OrientedBox box(std::size_t i) const;
 
