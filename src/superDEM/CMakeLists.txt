@@ -44,6 +44,12 @@ target_include_directories(superDEM PUBLIC
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(superDEM PUBLIC Eigen3::Eigen)
 target_compile_options(superDEM PRIVATE -Wall -Wextra)
+# Calls inside the library need not go through the PLT (nobody interposes
+# its functions): GCC may then inline them, e.g. DemSolver::totalForce in
+# the integration loop. The code generated for each function is unchanged.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(superDEM PRIVATE -fno-semantic-interposition)
+endif()
 
 # Optional OpenMP for the contact detection and the integration loops
 # (DemSolver::setThreads, OMP_NUM_THREADS); results do not depend on the
