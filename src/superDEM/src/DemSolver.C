@@ -311,10 +311,12 @@ void DemSolver::detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& r
     const ContactRecord* found =
         t.slot < history_.capacity() ? &history_.record(t.slot) : nullptr;
     const Eigen::Vector3d* warm = (found && live(*found)) ? &found->normal : nullptr;
-    t.geometry = bodyBody
-    (
-        BodyPose(si, p.position[i], rot[i]), BodyPose(sj, p.position[j], rot[j]), warm, narrow_
-    );
+    const BodyPose A(si, p.position[i], rot[i]), B(sj, p.position[j], rot[j]);
+    // (cylinder pairs straight to their path: bodyBody's frame is the
+    // generic iteration's)
+    t.geometry = exactPair
+      ? cylinderCylinder(A, B, warm, narrow_)
+      : bodyBody(A, B, warm, narrow_);
     t.narrow = true;
 }
 
