@@ -120,22 +120,6 @@ double effectiveShearModulus(const Material& m1, const Material& m2)
 }
 
 
-double effectiveRadius(double r1, double r2)
-{
-    if (!(r2 > 0.0)) return r1;
-    if (!(r1 > 0.0)) return r2;
-    return r1*r2/(r1 + r2);
-}
-
-
-double effectiveMass(double m1, double m2)
-{
-    if (!(m2 > 0.0) || std::isinf(m2)) return m1;
-    if (!(m1 > 0.0) || std::isinf(m1)) return m2;
-    return m1*m2/(m1 + m2);
-}
-
-
 double dampingRatioFromRestitution(double e)
 {
     const double pi = 3.14159265358979323846;

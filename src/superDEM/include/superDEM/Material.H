@@ -25,6 +25,7 @@ SourceFiles
 #ifndef superDEM_Material_H
 #define superDEM_Material_H
 
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -118,10 +119,21 @@ double effectiveYoungsModulus(const Material& m1, const Material& m2);
 double effectiveShearModulus(const Material& m1, const Material& m2);
 
 //- R* = R1 R2/(R1 + R2); a non-positive R2 means a plane (R* = R1)
-double effectiveRadius(double r1, double r2);
+//  (inline: once per contact and step)
+inline double effectiveRadius(double r1, double r2)
+{
+    if (!(r2 > 0.0)) return r1;
+    if (!(r1 > 0.0)) return r2;
+    return r1*r2/(r1 + r2);
+}
 
 //- m* = m1 m2/(m1 + m2); a non-positive m means infinite mass
-double effectiveMass(double m1, double m2);
+inline double effectiveMass(double m1, double m2)
+{
+    if (!(m2 > 0.0) || std::isinf(m2)) return m1;
+    if (!(m1 > 0.0) || std::isinf(m1)) return m2;
+    return m1*m2/(m1 + m2);
+}
 
 //- beta = ln e / sqrt(ln^2 e + pi^2)  (Tsuji; zero for e = 1)
 double dampingRatioFromRestitution(double restitution);
