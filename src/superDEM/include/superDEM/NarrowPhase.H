@@ -40,7 +40,10 @@ Description
         perpendicular to one (side: ridge), so the minimum is one of
         (i) n = an axis (face contact), n = u_A x u_B (crossed sides);
         (ii) a minimum along a great circle perpendicular to an axis
-        (side against a rim, parallel sides; 1-D Newton); (iii) a smooth
+        (side against a rim, parallel sides; 1-D Newton, which stops on
+        the corner where the circle meets the other's side when that is
+        the minimum along it, and takes no line search below the
+        round-off of delta); (iii) a smooth
         minimum (rim against rim; 2-D Newton with the analytic Hessian).
         Candidates (i), the warm-start normal and the centre line are
         tried first; a candidate that passes its exact optimality test
