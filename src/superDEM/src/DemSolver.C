@@ -461,6 +461,24 @@ void DemSolver::computeForces(double dt)
     const std::vector<PlaneWall>& walls = system_.walls();
     pairTasks_.clear();
     wallTasks_.clear();
+    // A candidate: detected and finished at once, or queued for detection
+    auto take = [&](ContactTask t, bool wall)
+    {
+        if (!fused)
+        {
+            (wall ? wallTasks_ : pairTasks_).push_back(t);
+        }
+        else if (wall)
+        {
+            detectWall(t, rot_);
+            finishWall(t);
+        }
+        else
+        {
+            detectPair(t, rot_);
+            finishPair(t);
+        }
+    };
 
     // ---- candidates: bounding spheres overlap
     for (const NeighbourSearch::Pair& pr : neighbours_.pairs())
@@ -469,16 +487,7 @@ void DemSolver::computeForces(double dt)
         if (p.mode[i] != MotionMode::Free && p.mode[j] != MotionMode::Free) continue;
         const double rij = rCache_[i] + rCache_[j];
         if ((p.position[j] - p.position[i]).squaredNorm() > rij*rij) continue;
-        ContactTask t = makeTask(i, j, pairKey(i, j));
-        if (fused)
-        {
-            detectPair(t, rot_);
-            finishPair(t);
-        }
-        else
-        {
-            pairTasks_.push_back(t);
-        }
+        take(makeTask(i, j, pairKey(i, j)), false);
     }
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -486,16 +495,7 @@ void DemSolver::computeForces(double dt)
         for (std::size_t w = 0; w < walls.size(); ++w)
         {
             if (walls[w].signedDistance(p.position[i]) >= rCache_[i]) continue;
-            ContactTask t = makeTask(i, w, wallKey(i, w));
-            if (fused)
-            {
-                detectWall(t, rot_);
-                finishWall(t);
-            }
-            else
-            {
-                wallTasks_.push_back(t);
-            }
+            take(makeTask(i, w, wallKey(i, w)), true);
         }
     }
 
