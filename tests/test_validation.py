@@ -2,6 +2,7 @@
 (a tiny sphere case through run_case -> summary.csv)."""
 
 import csv
+import json
 import math
 
 import numpy as np
@@ -63,13 +64,44 @@ def test_case_files(tmp_path):
 
 
 def test_steady_window_spread():
-    t = np.linspace(0, 10, 101)
+    t = np.linspace(0.0, 10.0, 101)
     assert steady.window_spread(t, np.full_like(t, 2.0), 1.0) == 0.0
-    # y = t over the last unit: (10 - 9)/9.5
+    # linear ramp 9..10 over the last unit: range 1 about a mean of 9.5
     assert steady.window_spread(t, t, 1.0) == pytest.approx(1 / 9.5)
     assert steady.window_spread(t[:5], t[:5], 1.0) is None    # shorter than the window
+
+
+def test_steady_criterion():
+    t = np.linspace(0.0, 30.0, 301)
     assert steady.is_steady(t, 1 + 1e-5 * np.sin(t), 5.0, 1e-3)
     assert not steady.is_steady(t, 1 + 1e-2 * np.sin(t), 5.0, 1e-3)
+    assert steady.estimate(t[t < 14], t[t < 14], 5.0) is None    # under three windows
+    # a slow mode: C_D = 1 + 0.01 exp(-t/50) changes 1e-3 over a window
+    # of 5 but has 0.55 % still to come at t = 30; the range test alone
+    # would stop, the estimate says 0.55 % (geometric series, exact here)
+    slow = 1 + 0.01 * np.exp(-t / 50)
+    assert steady.window_spread(t, slow, 5.0) < 1.1e-3
+    rng, remaining = steady.estimate(t, slow, 5.0)
+    assert remaining == pytest.approx(0.01 * np.exp(-30 / 50), rel=0.05)
+    assert not steady.is_steady(t, slow, 5.0, 2e-3)
+    assert steady.is_steady(t, 1 + 1e-4 * np.exp(-t / 50), 5.0, 2e-3)
+    # a turning point: a fast mode down, a slow one up (as SIMPLE-C at
+    # Re 0.1 for the AR 2 superellipsoid at 45 deg); the range alone stops
+    # at the flat part with 0.23 % still to come, the estimate later with
+    # 0.16 % (the fast mode in the oldest window makes it low; within 2x)
+    tt = np.linspace(0.0, 200.0, 2001)
+    turn = 1 + 0.05 * np.exp(-tt / 1.5) + 0.004 * (1 - np.exp(-tt / 20))
+    to_come = np.abs(turn / 1.004 - 1)
+    by_range = next(k for k in range(5, tt.size)
+                    if (steady.window_spread(tt[:k + 1], turn[:k + 1], 5.0) or 1) < 1e-3)
+    by_both = next(k for k in range(5, tt.size)
+                   if steady.is_steady(tt[:k + 1], turn[:k + 1], 5.0, 1e-3))
+    assert to_come[by_range] > 2e-3 and to_come[by_both] < 2e-3
+    # changes that do not shrink count ten times the last
+    grow = 1 + 1e-4 * np.exp(t / 10)
+    m = [grow[(t > a) & (t <= a + 5)].mean() for a in (15, 20, 25)]
+    assert steady.estimate(t[1:], grow[1:], 5.0)[1] == pytest.approx(10 * (m[2] - m[1]) / m[2])
+    assert not steady.is_steady(t, grow, 5.0, 1e-3)
 
 
 def test_summary_rows_of_known_results():
@@ -93,10 +125,11 @@ def test_summary_rows_of_known_results():
 
 
 def test_pipeline_smoke(tmp_path):
-    """A tiny sphere (Re = 100, D/dx = 4, 17k cells, 10 d/U) through
-    run_case and summarise: the CSV has the issue's columns and a row
-    against Clift-Grace-Weber's 1.087 (oracles.md table)."""
-    c = sp.Case(shape="sphere", re=100, resolution=4, convective_times=10, max_co=2)
+    """A tiny sphere (Re = 100, D/dx = 4, 17k cells, stops steady near
+    60 d/U) through run_case and summarise: the CSV has the issue's columns
+    and a row against Clift-Grace-Weber's 1.087 (oracles.md table); the
+    solver's steadyState stop fires where steady.is_steady first holds."""
+    c = sp.Case(shape="sphere", re=100, resolution=4, convective_times=100, max_co=2)
     name = validation.case_name("sphere", 100, None, 4)
     res = validation.run_all({name: c}, runs=tmp_path / "runs")
     rows = validation.summarise(res, tmp_path / "results")
@@ -107,10 +140,16 @@ def test_pipeline_smoke(tmp_path):
     cgw = [r for r in table if r["reference_source"] == "Clift-Grace-Weber"]
     assert len(cgw) == 1 and cgw[0]["case"] == name
     assert float(cgw[0]["reference"]) == pytest.approx(1.087, rel=1e-3)
-    # coarse and short: D/dx = 4 is +31 % after 60 d/U (validation/README);
+    # coarse: D/dx = 4 is +31 % after 60 d/U (validation/README);
     # only a sanity bound here, 50 % of the reference
     assert float(cgw[0]["value"]) == pytest.approx(1.087, rel=0.5)
     assert len(rows) == 1 and (tmp_path / "results/report.md").is_file()
+    # the solver ended on its own criterion, which is the Python one
+    assert res[name]["steady"] and res[name]["end_convective_times"] < 99
+    s = validation.particle_series(tmp_path / "runs" / name, c.particle_name())
+    t, cd, w = np.asarray(s["Time"]), np.asarray(s["Cd"]), c.steady_window * c.t_conv
+    first = next(k for k in range(t.size) if steady.is_steady(t[:k + 1], cd[:k + 1], w, 1e-3))
+    assert first == t.size - 1
     # resuming: the finished case is not run again
     again = validation.run_all({name: c}, runs=tmp_path / "runs")
     assert again[name]["wall_time"] == res[name]["wall_time"]
@@ -151,3 +190,37 @@ def test_stokes_initial_field_is_stokes_flow():
     # the SIMPLE path (Re < 10) starts from it, time marching from the stream
     assert sp.Case(shape="sphere", re=0.1).initial == "stokes"
     assert sp.Case(shape="sphere", re=100).initial == "uniform"
+
+
+def test_grid_sequencing_names_and_parameters():
+    # SIMPLE-C cases start from the next coarser run, which is itself the
+    # case the grid study would run (same parameters, same name)
+    name, c = validation.make("sphere", 0.1, resolution=8, upstream=10, downstream=20,
+                              side=10, tag="dom10")
+    assert c.precursor == 4
+    pname, pc = validation.precursor_of(name, c)
+    qname, qc = validation.make("sphere", 0.1, resolution=4, upstream=10, downstream=20,
+                                side=10, tag="dom10")
+    assert (pname, pc.params()) == (qname, qc.params()) == ("sphere-Re0.1-r4-dom10", qc.params())
+    assert validation.make("sphere", 1, resolution=16)[1].precursor == 8
+    assert validation.make("sphere", 100, resolution=8)[1].precursor is None   # time marching
+    with pytest.raises(ValueError):
+        sp.Case(re=0.1, resolution=8, precursor=8)
+
+
+def test_grid_sequencing_maps_the_coarse_field(tmp_path):
+    """Re 0.1, D/dx 6 from D/dx 3, 10 iterations each: the fine run starts
+    from the coarse field (mapFields), and its cost includes the coarse one."""
+    c = sp.Case(shape="sphere", re=0.1, resolution=6, upstream=5, downstream=10, side=5,
+                convective_times=1, precursor=3)
+    res = validation.run_all({"s-r6": c}, runs=tmp_path)
+    pre = json.loads((tmp_path / "s-r3/result.json").read_text())
+    assert res["s-r6"]["precursor"] == "s-r3" and pre["precursor"] is None
+    assert res["s-r6"]["core_seconds"] == pytest.approx(res["s-r6"]["wall_time"] + pre["wall_time"])
+    assert "interpolating U" in (tmp_path / "s-r6/log.mapFields").read_text()
+    # after a spike in the first iteration (the sharper body meets the
+    # coarse field) the fine C_D continues the coarse one within the change
+    # of resolution (D/dx 3 -> 6: 11 %)
+    fine = validation.particle_series(tmp_path / "s-r6", c.particle_name())["Cd"]
+    coarse = validation.particle_series(tmp_path / "s-r3", c.particle_name())["Cd"]
+    assert fine[0] > 1.2 * fine[4] and fine[4] == pytest.approx(coarse[-1], rel=0.15)

@@ -154,7 +154,8 @@ class Case:
                  upstream=5.0, downstream=15.0, side=5.0,
                  growth=1.2, convective_times=30.0, max_co=2.0,
                  steady_tolerance=1e-3, steady_window=5.0, algorithm=None,
-                 max_viscous_number=1.0, steady_stop=True, initial=None):
+                 max_viscous_number=1.0, steady_stop=True, initial=None,
+                 precursor=None):
         if shape not in SHAPES:
             raise ValueError(f"unknown shape {shape}; known: {', '.join(SHAPES)}")
         self.shape, self.re, self.angle = shape, float(re), float(angle)
@@ -178,6 +179,12 @@ class Case:
         if initial not in ("uniform", "stokes"):
             raise ValueError("initial is uniform or stokes")
         self.initial = initial
+        # grid sequencing: the converged field of the same case at D/dx =
+        # precursor (coarser) is mapped onto this mesh as the initial field
+        # (validation.run_case runs it first); None: no precursor
+        if precursor is not None and not (0 < float(precursor) < self.resolution):
+            raise ValueError("precursor is a coarser resolution than the case's")
+        self.precursor = None if precursor is None else float(precursor)
 
     # derived quantities
     @property
@@ -202,7 +209,7 @@ class Case:
             "shape", "re", "angle", "resolution", "upstream", "downstream",
             "side", "growth", "convective_times", "max_co",
             "steady_tolerance", "steady_window", "algorithm", "max_viscous_number",
-            "steady_stop", "initial")}
+            "steady_stop", "initial", "precursor")}
 
     def core(self):
         """Half-width of the uniform core in units of d: the body's largest

@@ -1,10 +1,23 @@
 """The steady path for fixed bodies: stop a run once the drag has settled.
 
 Criterion (that of the `steadyState { tolerance; window; }` entry of
-constant/particleProperties, on which superIbmFoam itself writes and ends):
-over the last `window` convective times d/U, (max - min)/|mean| of every
-particle's C_D is below `tolerance`.  `run_to_steady` runs the solver and
-checks the criterion on the time series it wrote.
+constant/particleProperties, on which superIbmFoam itself writes and ends;
+`estimate` here and immersedBoundary::estimateSteady there are the same
+computation): with W = `window` convective times d/U, for every particle
+
+  - the range (max - min)/|mean| of C_D over the last W, and
+  - the change of C_D still to come, relative to |mean|, estimated from
+    the sample means m0, m1, m2 of C_D over the last three windows W:
+    with d1 = m1 - m0 and d2 = m2 - m1 of one sign and |d2| < |d1| the sum
+    of the geometric series |d2| q/(1 - q), q = d2/d1; ten more changes
+    like the last, 10 |d2|, if they do not shrink; max(|d1|, |d2|) after a
+    turning point or an oscillation,
+
+are both below `tolerance`.  The range alone fires too early on a slowly
+decaying mode (SIMPLE-C at low Re: C_D still moving 0.1 % per 100
+iterations) and at a turning point of C_D (two modes of opposite sign).
+`run_to_steady` runs the solver and checks the criterion on the time
+series it wrote.
 """
 
 import subprocess
@@ -34,9 +47,35 @@ def window_spread(t, cd, window):
     return float((y.max() - y.min()) / mean)
 
 
+def estimate(t, cd, window):
+    """(range, remaining) of cd at its last sample as the module docstring
+    defines them, or None when the series spans less than three windows."""
+    t = np.asarray(t, dtype=float)
+    cd = np.asarray(cd, dtype=float)
+    if t.size < 3 or t[-1] - t[0] < 3 * window:
+        return None
+    age = t[-1] - t
+    keep = age < 3 * window
+    w = 2 - np.minimum((age[keep] / window).astype(int), 2)   # 0 oldest, 2 newest
+    y = cd[keep]
+    if not all(np.any(w == k) for k in (0, 1)) or np.sum(w == 2) < 2:
+        return None
+    m0, m1, m2 = (y[w == k].mean() for k in (0, 1, 2))
+    scale = max(abs(m2), 1e-300)
+    last = y[w == 2]
+    rng = (last.max() - last.min()) / scale
+    d1, d2 = m1 - m0, m2 - m1
+    if d1 * d2 > 0:
+        q = d2 / d1
+        remaining = abs(d2) * (q / (1 - q) if q < 10 / 11 else 10) / scale
+    else:
+        remaining = max(abs(d1), abs(d2)) / scale
+    return float(rng), float(remaining)
+
+
 def is_steady(t, cd, window, tolerance):
-    s = window_spread(t, cd, window)
-    return s is not None and s < tolerance
+    e = estimate(t, cd, window)
+    return e is not None and e[0] < tolerance and e[1] < tolerance
 
 
 def _series(case):

@@ -19,6 +19,7 @@ import math
 import re
 import shutil
 import sys
+import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -29,7 +30,7 @@ from . import cases
 from . import references as ref
 from .particles import particle_series
 from .singleparticle import SHAPES, SIMPLE_BELOW_RE, Case, aspect_ratio, default_domain
-from .steady import run_to_steady
+from .steady import estimate, run_to_steady
 
 REPO = Path(__file__).resolve().parents[2]
 RUNS = REPO / "validation" / "runs"
@@ -61,6 +62,7 @@ STEADY_WINDOW = 5.0          # convective times d/U
 # (10 iterations per d/U)
 CONVECTIVE_TIMES = {"transient": 60.0, "simple": 150.0}
 GRID_STUDY = (4, 8, 16, 30)
+PRECURSORS = (4, 8, 16)
 ANGLES = (0, 15, 30, 45, 60, 75, 90)
 
 
@@ -75,6 +77,17 @@ def case_name(shape, re_, angle=None, resolution=8, tag=""):
     return s
 
 
+def default_precursor(algorithm, resolution):
+    """Grid sequencing for SIMPLE-C: the next coarser of PRECURSORS, or
+    None.  SIMPLE-C at low Re converges slowly on every scale beyond a few
+    cells (C_D decays with ~150-500 iterations per e-fold at D/dx = 8), so
+    a start from the converged coarse field saves most of the iterations."""
+    if algorithm != "simple":
+        return None
+    coarser = [r for r in PRECURSORS if r < resolution]
+    return max(coarser) if coarser else None
+
+
 def make(shape, re_, angle=0.0, resolution=8, tag="", **kw):
     up, down, side = default_domain(re_)
     algorithm = kw.get("algorithm") or ("simple" if re_ < SIMPLE_BELOW_RE else "transient")
@@ -82,7 +95,8 @@ def make(shape, re_, angle=0.0, resolution=8, tag="", **kw):
                   upstream=up, downstream=down, side=side, max_co=MAX_CO,
                   convective_times=CONVECTIVE_TIMES[algorithm],
                   steady_tolerance=STEADY_TOLERANCE, steady_window=STEADY_WINDOW,
-                  algorithm=algorithm)
+                  algorithm=algorithm,
+                  precursor=default_precursor(algorithm, resolution))
     params.update(kw)
     name = case_name(shape, re_, None if shape == "sphere" else angle, resolution, tag)
     return name, Case(**params)
@@ -145,19 +159,51 @@ def finished(name, case, runs=RUNS):
         res = json.loads(f.read_text())
         stored = dict(res.get("params", {}))
         stored.setdefault("initial", "uniform")  # runs before the Stokes start
+        stored.setdefault("precursor", None)     # runs before grid sequencing
+        # SIMPLE-C runs before the stop estimated the change still to come
+        # stopped too early and are run again; time-marching ones are kept
+        # (the default tutorial: C_D the same to 1e-4 with either stop)
+        old_stop = res.get("stop", "range") == "range" and stored.get("steady_stop", True)
+        if old_stop and stored.get("algorithm") == "simple":
+            return None
         if stored == case.params():
             return res
     return None
 
 
+def precursor_of(name, case):
+    """(name, Case) of the coarser run whose field starts case."""
+    p = dict(case.params())
+    p["resolution"] = case.precursor
+    p["precursor"] = default_precursor(case.algorithm, case.precursor)
+    pname = re.sub(rf"-r{case.resolution:g}(?=-|$)", f"-r{case.precursor:g}", name, count=1)
+    return pname, Case(**p)
+
+
+_case_locks = {}
+_locks_guard = threading.Lock()
+
+
 def run_case(name, case, runs=RUNS, log=print):
-    """Run one case unless runs/<name>/result.json holds its result."""
+    """Run one case unless runs/<name>/result.json holds its result (one
+    thread at a time per case: --jobs N may share a precursor)."""
+    with _locks_guard:
+        lock = _case_locks.setdefault(str(Path(runs) / name), threading.Lock())
+    with lock:
+        return _run_case(name, case, runs, log)
+
+
+def _run_case(name, case, runs, log):
     d = Path(runs) / name
     result_file = d / "result.json"
     params = case.params()
     done = finished(name, case, runs)
     if done:
         return done
+    pre = None
+    if case.precursor:
+        pname, pcase = precursor_of(name, case)
+        pre = run_case(pname, pcase, runs, log)
     if d.exists():
         shutil.rmtree(d)
     d.parent.mkdir(parents=True, exist_ok=True)
@@ -165,6 +211,9 @@ def run_case(name, case, runs=RUNS, log=print):
     t0 = time.time()
     cases.run(d, "blockMesh")
     case.initialise(d)
+    if pre:
+        cases.run(d, "mapFields", str(Path(runs).resolve() / pre["name"]), "-consistent",
+                  "-sourceTime", "latestTime")
     mesh_time = time.time() - t0
     log(f"validation: {name}: {cases.number_of_cells(d)} cells, running ...")
     run = run_to_steady(d, case.t_conv, case.steady_window, case.steady_tolerance)
@@ -176,16 +225,23 @@ def run_case(name, case, runs=RUNS, log=print):
     t, cds = np.asarray(s["Time"]), np.asarray(s["Cd"])
     back = np.searchsorted(t, t[-1] - 10 * case.t_conv)
     drift = float((cds[-1] - cds[back]) / cds[-1]) if t[-1] - t[0] >= 10 * case.t_conv else None
+    # the stop's own estimate of the relative change still to come
+    est = estimate(t, cds, tw)
     cl, _ = _window_mean(s["Time"], s["Cl"], tw)
     ct, _ = _window_mean(s["Time"], s["Ct"], tw)
     res = {
         "name": name, "params": params, "algorithm": case.algorithm,
         "cells": cases.number_of_cells(d),
         "Cd": cd, "Cl": cl, "Ct": ct, "Cd_window_range": cd_range, "Cd_drift_10": drift,
+        "Cd_to_come": est[1] if est else None,
         "steady": run["steady"], "end_time": float(s["Time"][-1]),
         "end_convective_times": float(s["Time"][-1] / case.t_conv),
         "steps": int(len(s["Time"])), "wall_time": run["wall_time"],
-        "mesh_time": mesh_time, "core_seconds": run["wall_time"],
+        "mesh_time": mesh_time,
+        # with the precursor's (and its precursors') core-seconds
+        "core_seconds": run["wall_time"] + (pre["core_seconds"] if pre else 0.0),
+        "precursor": pre["name"] if pre else None,
+        "stop": "range+estimate",
         "d": case.d, "U": case.u,
     }
     result_file.write_text(json.dumps(res, indent=1) + "\n")
@@ -346,7 +402,7 @@ def write_csv(path, rows, columns):
 
 
 CASE_COLUMNS = ["name", "algorithm", "cells", "Cd", "Cl", "Ct", "Cd_window_range", "Cd_drift_10",
-                "steady",
+                "Cd_to_come", "steady", "precursor",
                 "end_convective_times", "steps", "wall_time", "core_seconds"]
 
 

@@ -359,7 +359,8 @@ void Foam::immersedBoundary::readSteadyState()
     historyCd_.setSize(names_.size());
     Info<< "immersedBoundary: stop once every C_D varies by less than "
         << steadyTolerance_ << " (relative) over " << steadyWindow_
-        << " convective times" << nl;
+        << " convective times and its change still to come, estimated from"
+        << " the means of the last three such windows, is as small" << nl;
 }
 
 
@@ -384,9 +385,10 @@ bool Foam::immersedBoundary::steady()
         historyCd_[i].append((hydroForce_[i] & dragDir_)/forceScale(i));
     }
 
-    // Keep one sample at or before the start of the window
+    // Keep three windows and one sample at or before their start
+    const scalar span = 3*window;
     label drop = 0;
-    while (drop + 1 < historyTime_.size() && historyTime_[drop + 1] <= t - window)
+    while (drop + 1 < historyTime_.size() && historyTime_[drop + 1] <= t - span)
     {
         ++drop;
     }
@@ -407,26 +409,87 @@ bool Foam::immersedBoundary::steady()
             historyCd_[i].setSize(n);
         }
     }
-    if (historyTime_.first() > t - window)
+    if (historyTime_.first() > t - span)
     {
         return false;
     }
 
-    scalar worst = 0;
+    scalar worstRange = 0;
+    scalar worstRemaining = 0;
     forAll(names_, i)
     {
-        const scalarList& cd = historyCd_[i];
-        const scalar range = max(cd) - min(cd);
-        const scalar mean = average(cd);
-        worst = max(worst, range/max(mag(mean), VSMALL));
+        const steadyEstimate e =
+            estimateSteady(historyTime_, historyCd_[i], t, window);
+        worstRange = max(worstRange, e.range);
+        worstRemaining = max(worstRemaining, e.remaining);
     }
-    if (worst < steadyTolerance_)
+    if (worstRange < steadyTolerance_ && worstRemaining < steadyTolerance_)
     {
         Info<< "immersedBoundary: steady at t = " << t << ": C_D varied by "
-            << worst << " (relative) over the last " << window << " s" << endl;
+            << worstRange << " (relative) over the last " << window
+            << " s, change still to come estimated " << worstRemaining << endl;
         return true;
     }
     return false;
+}
+
+
+Foam::immersedBoundary::steadyEstimate Foam::immersedBoundary::estimateSteady
+(
+    const scalarList& time,
+    const scalarList& cd,
+    const scalar t,
+    const scalar window
+)
+{
+    // Sample means over the three windows ending at t (oldest first) and
+    // the range of the last one
+    scalar sum[3] = {0, 0, 0};
+    label count[3] = {0, 0, 0};
+    scalar lo = GREAT, hi = -GREAT;
+    forAll(time, k)
+    {
+        const scalar age = t - time[k];
+        if (age >= 3*window) continue;
+        const label w = 2 - min(label(age/window), label(2));
+        sum[w] += cd[k];
+        ++count[w];
+        if (w == 2)
+        {
+            lo = min(lo, cd[k]);
+            hi = max(hi, cd[k]);
+        }
+    }
+    steadyEstimate e;
+    e.range = GREAT;
+    e.remaining = GREAT;
+    if (count[0] == 0 || count[1] == 0 || count[2] < 2)
+    {
+        return e;
+    }
+    const scalar m0 = sum[0]/count[0];
+    const scalar m1 = sum[1]/count[1];
+    const scalar m2 = sum[2]/count[2];
+    const scalar scale = max(mag(m2), VSMALL);
+    e.range = (hi - lo)/scale;
+
+    // The change still to come: a geometric series with the ratio of the
+    // last two changes of the window means when they shrink with one sign
+    // (a slowly decaying mode, which a range test alone takes for steady),
+    // at most ten more like the last; after a turning point or an
+    // oscillation, the larger of the two
+    const scalar d1 = m1 - m0;
+    const scalar d2 = m2 - m1;
+    if (d1*d2 > 0)
+    {
+        const scalar q = d2/d1;
+        e.remaining = mag(d2)*(q < 10.0/11.0 ? q/(1 - q) : 10)/scale;
+    }
+    else
+    {
+        e.remaining = max(mag(d1), mag(d2))/scale;
+    }
+    return e;
 }
 
 

@@ -84,8 +84,10 @@ Usage
     steadyState                     // (optional) write and end once steady:
     {                               // over the last `window` convective times
         tolerance       1e-3;       // d/Uref the range of every particle's
-        window          5;          // C_D is below tolerance*|mean C_D|
-    }
+        window          5;          // C_D is below tolerance*|mean C_D|, and
+    }                               // so is its change still to come,
+                                    // estimated from the means of the last
+                                    // three windows (a geometric series)
 
     materials
     {
@@ -248,8 +250,9 @@ class immersedBoundary
         autoPtr<superDEM::VtkWriter> vtk_;
         autoPtr<superDEM::VtkSeries> vtkSeries_;
 
-        //- Steady-state stop: relative range of every C_D over the last
-        //  window (in convective times d/Uref) below the tolerance; off if 0
+        //- Steady-state stop (see estimateSteady): relative range of every
+        //  C_D over the last window (in convective times d/Uref) and its
+        //  estimated change still to come below the tolerance; off if 0
         scalar steadyTolerance_;
         scalar steadyWindow_;
 
@@ -289,6 +292,22 @@ class immersedBoundary
 
         //- Record the drag coefficients; true once steady (see steadyState)
         bool steady();
+
+        //- Relative range of cd over the last window before t and its
+        //  relative change still to come, estimated from the means over the
+        //  last three windows
+        struct steadyEstimate
+        {
+            scalar range;
+            scalar remaining;
+        };
+        static steadyEstimate estimateSteady
+        (
+            const scalarList& time,
+            const scalarList& cd,
+            const scalar t,
+            const scalar window
+        );
 
         //- Open the time-series files
         void openOutputs();
