@@ -129,6 +129,12 @@ CENTRAL_MAX_CELL_RE = 20.0
 # pseudo time step of the SIMPLE-C iterations, in d/U: a window of W
 # convective times is 10 W iterations
 SIMPLE_STEP = 0.1
+# iterations between the snapshots of superIbmFoam's iterationExtrapolation
+# on the SIMPLE path (the steady window: 5 d/U = 50 iterations).  SIMPLE-C
+# at Re 0.1 decays as a mode of ~0.4 per 50 iterations near the body and a
+# far-field one of ~0.85: each jump removes the slowest (sphere, D/dx 4:
+# C_D 241.37 after 323 iterations; 1000+ without)
+SIMPLE_EXTRAPOLATION = 50
 
 
 class Case:
@@ -155,7 +161,7 @@ class Case:
                  growth=1.2, convective_times=30.0, max_co=2.0,
                  steady_tolerance=1e-3, steady_window=5.0, algorithm=None,
                  max_viscous_number=1.0, steady_stop=True, initial=None,
-                 precursor=None):
+                 precursor=None, extrapolation=None):
         if shape not in SHAPES:
             raise ValueError(f"unknown shape {shape}; known: {', '.join(SHAPES)}")
         self.shape, self.re, self.angle = shape, float(re), float(angle)
@@ -185,6 +191,13 @@ class Case:
         if precursor is not None and not (0 < float(precursor) < self.resolution):
             raise ValueError("precursor is a coarser resolution than the case's")
         self.precursor = None if precursor is None else float(precursor)
+        # SIMPLE-C only: iterations between the snapshots of superIbmFoam's
+        # iterationExtrapolation (None: SIMPLE_EXTRAPOLATION, 0: off)
+        if extrapolation is None:
+            extrapolation = SIMPLE_EXTRAPOLATION if algorithm == "simple" else 0
+        if extrapolation and algorithm != "simple":
+            raise ValueError("extrapolation is for the SIMPLE path only")
+        self.extrapolation = int(extrapolation)
 
     # derived quantities
     @property
@@ -209,7 +222,7 @@ class Case:
             "shape", "re", "angle", "resolution", "upstream", "downstream",
             "side", "growth", "convective_times", "max_co",
             "steady_tolerance", "steady_window", "algorithm", "max_viscous_number",
-            "steady_stop", "initial", "precursor")}
+            "steady_stop", "initial", "precursor", "extrapolation")}
 
     def core(self):
         """Half-width of the uniform core in units of d: the body's largest
@@ -331,6 +344,10 @@ PIMPLE
         if self.algorithm == "simple":
             text = text.replace("nOuterCorrectors    1;\n", "nOuterCorrectors    1;\n"
                                 "    consistent          yes;      // SIMPLE-C\n")
+            if self.extrapolation:
+                text = text.replace("nNonOrthogonalCorrectors 0;\n", "nNonOrthogonalCorrectors 0;\n"
+                                    "    // jump along a slowly decaying mode (superIbmFoam)\n"
+                                    f"    extrapolation {{ interval {self.extrapolation}; }}\n")
             text += """
 // Only the final (single) outer iteration is ever run: relax its equations
 relaxationFactors

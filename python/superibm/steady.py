@@ -109,6 +109,9 @@ def run_to_steady(case, t_conv, window, tolerance, app="superIbmFoam",
         tail = "".join((case / log).read_text().splitlines(True)[-30:])
         raise RuntimeError(f"{app} failed in {case}:\n{tail}")
     series = _series(case)
-    steady = bool(series) and all(is_steady(t, cd, window * t_conv, tolerance)
-                                  for t, cd in series.values())
+    # the solver's own stop decides when it ran; the same criterion on the
+    # written series otherwise (a run without the steadyState entry)
+    stopped = "immersedBoundary: steady at" in (case / log).read_text()
+    steady = stopped or (bool(series) and all(is_steady(t, cd, window * t_conv, tolerance)
+                                              for t, cd in series.values()))
     return {"wall_time": wall, "steady": steady}

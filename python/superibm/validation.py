@@ -160,6 +160,7 @@ def finished(name, case, runs=RUNS):
         stored = dict(res.get("params", {}))
         stored.setdefault("initial", "uniform")  # runs before the Stokes start
         stored.setdefault("precursor", None)     # runs before grid sequencing
+        stored.setdefault("extrapolation", 0)    # and before the extrapolation
         # SIMPLE-C runs before the stop estimated the change still to come
         # stopped too early and are run again; time-marching ones are kept
         # (the default tutorial: C_D the same to 1e-4 with either stop)

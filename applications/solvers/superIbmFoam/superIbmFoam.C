@@ -54,6 +54,7 @@ Description
 #include "CorrectPhi.H"
 #include "fvOptions.H"
 #include "immersedBoundary.H"
+#include "iterationExtrapolation.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -79,6 +80,12 @@ int main(int argc, char *argv[])
     #include "setInitialDeltaT.H"
 
     turbulence->validate();
+
+    // superIbmFoam: optional extrapolation of a steady iteration
+    iterationExtrapolation extrapolation
+    (
+        mesh, pimple.dict().subOrEmptyDict("extrapolation")
+    );
 
     // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -152,6 +159,13 @@ int main(int argc, char *argv[])
 
         // superIbmFoam: hydrodynamic loads -> DEM sub-steps -> new eps
         ibm.update(U);
+
+        // superIbmFoam: jump along a slowly decaying mode (steady only);
+        // the steady stop then judges the iterations after the jump
+        if (extrapolation.update(U, p, phi))
+        {
+            ibm.restartSteadyState();
+        }
 
         runTime.write();
 

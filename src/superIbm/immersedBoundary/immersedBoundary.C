@@ -434,6 +434,16 @@ bool Foam::immersedBoundary::steady()
 }
 
 
+void Foam::immersedBoundary::restartSteadyState()
+{
+    historyTime_.clear();
+    forAll(historyCd_, i)
+    {
+        historyCd_[i].clear();
+    }
+}
+
+
 Foam::immersedBoundary::steadyEstimate Foam::immersedBoundary::estimateSteady
 (
     const scalarList& time,
@@ -565,7 +575,7 @@ void Foam::immersedBoundary::writeOutputs() const
         const vector& F = hydroForce_[i];
         const vector& T = hydroTorque_[i];
         OFstream& os = const_cast<OFstream&>(outputs_[i]);
-        os  << mesh_.time().timeName()
+        os  << mesh_.time().value()
             << ' ' << F.x() << ' ' << F.y() << ' ' << F.z()
             << ' ' << T.x() << ' ' << T.y() << ' ' << T.z()
             << ' ' << (F & dragDir_)/qA

@@ -364,6 +364,11 @@ public:
         //  re-mapping, output
         void update(const volVectorField& U);
 
+        //- Forget the drag history of the steady-state stop: after a jump
+        //  of the iteration (iterationExtrapolation) the samples before it
+        //  belong to another sequence
+        void restartSteadyState();
+
         //- The particles
         const superDEM::ParticleSystem& particles() const
         {
