@@ -62,6 +62,10 @@ STEADY_WINDOW = 5.0          # convective times d/U
 # (10 iterations per d/U)
 CONVECTIVE_TIMES = {"transient": 60.0, "simple": 150.0}
 GRID_STUDY = (4, 8, 16, 30)
+# The unsteady wake at Re 1000 never meets the steady stop: marched at
+# maxCo 0.8 for 100 d/U, its coefficients are the means over the second
+# half of the run (the first half is the start-up from the uniform stream)
+UNSTEADY = dict(max_co=0.8, convective_times=100.0)
 PRECURSORS = (4, 8, 16)
 ANGLES = (0, 15, 30, 45, 60, 75, 90)
 
@@ -119,8 +123,11 @@ def all_cases(quick=False):
         return out
 
     # 1. sphere, paper table 3, and the grid study (fig. 4)
-    for re_ in (0.1, 1, 10, 100, 1000):
+    for re_ in (0.1, 1, 10, 100):
         add("sphere", re_)
+    # Re 1000: an unsteady wake, time-averaged (see UNSTEADY); D/dx 8 and 16
+    for r in (8, 16):
+        add("sphere", 1000, resolution=r, **UNSTEADY)
     # confinement at Re = 0.1: the paper's 20/40/20 d against 10/20/10 d,
     # extrapolated to an unbounded domain assuming C_D - C_D(inf) ~ 1/L
     add("sphere", 0.1, upstream=10, downstream=20, side=10, tag="dom10")
@@ -220,6 +227,9 @@ def _run_case(name, case, runs, log):
     run = run_to_steady(d, case.t_conv, case.steady_window, case.steady_tolerance)
     s = particle_series(d, case.particle_name())
     tw = case.steady_window * case.t_conv
+    if not run["steady"] and case.algorithm == "transient":
+        # not steady by the end: average over the second half
+        tw = 0.5 * float(s["Time"][-1])
     cd, cd_range = _window_mean(s["Time"], s["Cd"], tw)
     # what the stop does not see: the relative change of C_D over the last
     # 10 d/U (100 SIMPLE-C iterations), a measure of unfinished convergence
@@ -235,6 +245,7 @@ def _run_case(name, case, runs, log):
         "cells": cases.number_of_cells(d),
         "Cd": cd, "Cl": cl, "Ct": ct, "Cd_window_range": cd_range, "Cd_drift_10": drift,
         "Cd_to_come": est[1] if est else None,
+        "averaged_over": tw / case.t_conv,   # d/U: the window, or the second half
         "steady": run["steady"], "end_time": float(s["Time"][-1]),
         "end_convective_times": float(s["Time"][-1] / case.t_conv),
         "steps": int(len(s["Time"])), "wall_time": run["wall_time"],
@@ -402,7 +413,7 @@ def write_csv(path, rows, columns):
             w.writerow({k: _fmt(r.get(k, "")) for k in columns})
 
 
-CASE_COLUMNS = ["name", "algorithm", "cells", "Cd", "Cl", "Ct", "Cd_window_range", "Cd_drift_10",
+CASE_COLUMNS = ["name", "algorithm", "cells", "Cd", "Cl", "Ct", "Cd_window_range", "averaged_over", "Cd_drift_10",
                 "Cd_to_come", "steady", "precursor",
                 "end_convective_times", "steps", "wall_time", "core_seconds"]
 

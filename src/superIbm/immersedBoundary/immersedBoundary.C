@@ -379,6 +379,30 @@ bool Foam::immersedBoundary::steady()
     const scalar window = steadyWindow_*dMax/Uref_;
     const scalar t = mesh_.time().value();
 
+    // After a jump of the iteration that moved a C_D by more than half the
+    // tolerance the samples before it belong to another sequence: forget
+    // them (a smaller jump is part of the settling the stop judges)
+    if (jumped_ && historyTime_.size())
+    {
+        jumped_ = false;
+        bool big = false;
+        forAll(names_, i)
+        {
+            const scalar cd = (hydroForce_[i] & dragDir_)/forceScale(i);
+            const scalar before = historyCd_[i].last();
+            big = big || mag(cd - before) > 0.5*steadyTolerance_*max(mag(cd), VSMALL);
+        }
+        if (big)
+        {
+            Info<< "immersedBoundary: the steady stop restarts after the jump" << endl;
+            historyTime_.clear();
+            forAll(historyCd_, i)
+            {
+                historyCd_[i].clear();
+            }
+        }
+    }
+
     historyTime_.append(t);
     forAll(names_, i)
     {
@@ -436,11 +460,8 @@ bool Foam::immersedBoundary::steady()
 
 void Foam::immersedBoundary::restartSteadyState()
 {
-    historyTime_.clear();
-    forAll(historyCd_, i)
-    {
-        historyCd_[i].clear();
-    }
+    // Decided at the next sample, which shows the size of the jump
+    jumped_ = true;
 }
 
 
@@ -661,7 +682,8 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     anyFree_(false),
     vtkSegments_(16),
     steadyTolerance_(0),
-    steadyWindow_(0)
+    steadyWindow_(0),
+    jumped_(false)
 {
     IOobject io
     (

@@ -260,6 +260,9 @@ class immersedBoundary
         DynamicList<scalar> historyTime_;
         List<DynamicList<scalar>> historyCd_;
 
+        //- The iteration jumped since the last sample (restartSteadyState)
+        bool jumped_;
+
 
     // Private Member Functions
 
@@ -364,9 +367,9 @@ public:
         //  re-mapping, output
         void update(const volVectorField& U);
 
-        //- Forget the drag history of the steady-state stop: after a jump
-        //  of the iteration (iterationExtrapolation) the samples before it
-        //  belong to another sequence
+        //- The iteration jumped (iterationExtrapolation): if the next
+        //  sample shows a C_D moved by more than half the steady tolerance,
+        //  the steady-state stop forgets the samples before the jump
         void restartSteadyState();
 
         //- The particles
