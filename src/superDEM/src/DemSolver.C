@@ -682,18 +682,34 @@ const DemSolver::ContactRecord* DemSolver::ContactTable::find(std::uint64_t key)
 }
 
 
+void DemSolver::ContactTable::erase(std::size_t s)
+{
+    // Backward-shift deletion: later records of the probe run whose home
+    // slot is not in (s, k] move into the hole, so every record stays
+    // reachable from its home slot without tombstones
+    const std::size_t mask = keys_.size() - 1;
+    for (std::size_t k = (s + 1) & mask; keys_[k] != emptyKey(); k = (k + 1) & mask)
+    {
+        const std::size_t home = slot(keys_[k]);
+        const bool stays = (s <= k) ? (s < home && home <= k) : (s < home || home <= k);
+        if (stays) continue;
+        keys_[s] = keys_[k];
+        recs_[s] = recs_[k];
+        s = k;
+    }
+    keys_[s] = emptyKey();
+    --count_;
+}
+
+
 void DemSolver::ContactTable::purge(std::uint64_t stamp)
 {
-    std::vector<std::uint64_t> keys;
-    std::vector<ContactRecord> recs;
-    keys.swap(keys_);
-    recs.swap(recs_);
-    keys_.assign(keys.size(), emptyKey());
-    recs_.resize(keys.size());
-    count_ = 0;
-    for (std::size_t k = 0; k < keys.size(); ++k)
+    // In place (no allocation, no clearing of the table): a record moved
+    // into slot s by erase(s) is examined again; those moved into earlier
+    // slots (a run wrapping round the end) were examined already
+    for (std::size_t s = 0; s < keys_.size(); ++s)
     {
-        if (keys[k] != emptyKey() && recs[k].stamp == stamp) (*this)[keys[k]] = recs[k];
+        while (keys_[s] != emptyKey() && recs_[s].stamp != stamp) erase(s);
     }
 }
 

@@ -239,7 +239,7 @@ private:
 
     //- Contact records by key: open addressing with linear probing in
     //  flat arrays (no node allocation, few cache misses); records leave
-    //  only through purge(), which rebuilds the table
+    //  only through purge(), which removes them in place
     class ContactTable
     {
     public:
@@ -283,6 +283,8 @@ private:
         static std::uint64_t emptyKey() { return ~static_cast<std::uint64_t>(0); }
         std::size_t slot(std::uint64_t key) const;
         void rehash(int bits);
+        //- Remove the record in slot s
+        void erase(std::size_t s);
 
         int bits_;
         std::size_t count_;
