@@ -29,6 +29,10 @@ HertzMindlinParameters HertzMindlin::parameters
     p.friction = pair.friction;
     p.rollingFriction = pair.rollingFriction;
     p.limitAttraction = limitAttraction;
+    p.normalStiffness = 2.0*p.youngsModulus;
+    p.tangentialStiffness = 8.0*p.shearModulus;
+    p.normalDamping = -2.0*sqrt5over6*p.beta*std::sqrt(p.normalStiffness);
+    p.dampingRatio = std::sqrt(p.tangentialStiffness/p.normalStiffness);
     return p;
 }
 
@@ -80,10 +84,11 @@ ContactForce HertzMindlin::force
 {
     ContactForce out;
     const double sqrtRd = std::sqrt(rEff*delta);
-    const double Sn = 2.0*prm.youngsModulus*sqrtRd;
-    const double St = 8.0*prm.shearModulus*sqrtRd;
-    const double etaN = -2.0*sqrt5over6*prm.beta*std::sqrt(Sn*mEff);
-    const double etaT = -2.0*sqrt5over6*prm.beta*std::sqrt(St*mEff);
+    const double Sn = prm.normalStiffness*sqrtRd;
+    const double St = prm.tangentialStiffness*sqrtRd;
+    // eta_t = eta_n sqrt(St/Sn), and St/Sn is constant per material pair
+    const double etaN = prm.normalDamping*std::sqrt(sqrtRd*mEff);
+    const double etaT = prm.dampingRatio*etaN;
 
     const double un = uRel.dot(n);
     const Eigen::Vector3d ut = uRel - un*n;

@@ -71,6 +71,18 @@ struct HertzMindlinParameters
     double rollingFriction;
     //- Clamp the normal force at zero (no attraction)
     bool limitAttraction;
+
+    // Derived from the above by parameters(), so that a contact needs
+    // only sqrt(R* delta) and sqrt(m* sqrt(R* delta)):
+
+    //- S_n / sqrt(R* delta) = 2 E*
+    double normalStiffness;
+    //- S_t / sqrt(R* delta) = 8 G*
+    double tangentialStiffness;
+    //- eta_n / sqrt(m* sqrt(R* delta)) = -2 sqrt(5/6) beta sqrt(2 E*)
+    double normalDamping;
+    //- eta_t / eta_n = sqrt(S_t/S_n) = sqrt(4 G*/E*)
+    double dampingRatio;
 };
 
 //- Output of the law
