@@ -228,18 +228,120 @@ void DemSolver::applyContact(const ContactTask& t, bool wallContact, double dt)
         p.torque[j] += rJ.cross(f.force);
     }
 
-    if (prm.rollingFriction > 0.0)
+    if (prm.rollingFriction > 0.0) applyRolling(prm, i, j, rEff, f.normalForce, dt);
+}
+
+
+void DemSolver::applyRolling
+(
+    const HertzMindlinParameters& prm,
+    std::size_t i,
+    long j,
+    double rEff,
+    double normalForce,
+    double dt
+)
+{
+    ParticleState& p = system_.particles();
+    const Eigen::Vector3d wRel = p.omega[i] - (j >= 0 ? p.omega[j] : Eigen::Vector3d::Zero());
+    double iEff = p.mode[i] == MotionMode::Free ? p.inertia[i].minCoeff() : 1e300;
+    if (j >= 0 && p.mode[j] == MotionMode::Free) iEff = std::min(iEff, p.inertia[j].minCoeff());
+    const Eigen::Vector3d M = HertzMindlin::rollingTorque
+    (
+        prm.rollingFriction, rEff, normalForce, wRel, 0.5*iEff, dt
+    );
+    p.torque[i] += M;
+    if (j >= 0) p.torque[j] -= M;
+}
+
+
+void DemSolver::sphereSphereContact(std::size_t i, std::size_t j, double dt)
+{
+    const ParticleState& p = system_.particles();
+    ++stats_.candidatePairs;
+    const double rI = radiusCache_[i], rJ = radiusCache_[j];
+    const Eigen::Vector3d d = p.position[j] - p.position[i];
+    const double dist = d.norm();
+    const double overlap = rI + rJ - dist;
+    if (!(overlap > 0.0)) return;   // (dist > 0 then: radii are > 0)
+    ++stats_.particleContacts;
+    stats_.maxRelativeOverlap =
+        std::max(stats_.maxRelativeOverlap, overlap/std::min(rI, rJ));
+    // The contact point lies midway between the surfaces on the centre line
+    const Eigen::Vector3d n = d/dist;
+    sphereLaw(i, static_cast<long>(j), p.material[j], pairKey(i, j), n, overlap, dt);
+}
+
+
+void DemSolver::sphereWallContact(std::size_t i, std::size_t w, double dt)
+{
+    const ParticleState& p = system_.particles();
+    const PlaneWall& wall = system_.walls()[w];
+    const double overlap = radiusCache_[i] - wall.signedDistance(p.position[i]);
+    if (!(overlap > 0.0)) return;
+    ++stats_.wallContacts;
+    stats_.maxRelativeOverlap =
+        std::max(stats_.maxRelativeOverlap, overlap/radiusCache_[i]);
+    sphereLaw(i, -1, wall.material, wallKey(i, w), -wall.normal, overlap, dt);
+}
+
+
+void DemSolver::sphereLaw
+(
+    std::size_t i,
+    long j,
+    int matJ,
+    std::uint64_t key,
+    const Eigen::Vector3d& n,
+    double overlap,
+    double dt
+)
+{
+    ParticleState& p = system_.particles();
+    const int matI = p.material[i];
+    const HertzMindlinParameters& prm = lawCache_[matI*lawCacheMaterials_ + matJ];
+    if (std::isnan(prm.youngsModulus)) system_.materials().pair(matI, matJ);  // throws
+
+    // Lever arms from the centres to the contact point (i: +lI n, j: -lJ n)
+    const double lI = radiusCache_[i] - 0.5*overlap;
+    double rEff = radiusCache_[i];
+    double mEff = massForContact(p, i);
+    // Velocity of j minus that of i at the contact point
+    Eigen::Vector3d uRel = -p.velocity[i];
+    Eigen::Vector3d spin = lI*p.omega[i];
+    double lJ = 0.0;
+    if (j >= 0)
     {
-        const Eigen::Vector3d wRel = p.omega[i] - (j >= 0 ? p.omega[j] : Eigen::Vector3d::Zero());
-        double iEff = p.mode[i] == MotionMode::Free ? p.inertia[i].minCoeff() : 1e300;
-        if (j >= 0 && p.mode[j] == MotionMode::Free) iEff = std::min(iEff, p.inertia[j].minCoeff());
-        const Eigen::Vector3d M = HertzMindlin::rollingTorque
-        (
-            prm.rollingFriction, rEff, f.normalForce, wRel, 0.5*iEff, dt
-        );
-        p.torque[i] += M;
-        if (j >= 0) p.torque[j] -= M;
+        lJ = radiusCache_[j] - 0.5*overlap;
+        uRel += p.velocity[j];
+        spin += lJ*p.omega[j];
+        rEff = effectiveRadius(rEff, radiusCache_[j]);
+        mEff = effectiveMass(mEff, massForContact(p, j));
     }
+    if (!(mEff > 0.0)) return;   // two bodies of infinite mass
+    uRel -= spin.cross(n);
+
+    ContactRecord& rec = history_[key];
+    if (!live(rec) || !rec.touching) rec.xi.setZero();
+    rec.touching = true;
+    rec.stamp = evaluation_;
+    rec.normal = n;
+
+    const ContactForce f = HertzMindlin::force
+    (
+        prm, n, overlap, uRel, rEff, mEff, dt, rec.xi
+    );
+
+    // Torques r x F with r along n: only the tangential force turns
+    const Eigen::Vector3d nxFt = n.cross(f.tangentialForce);
+    p.force[i] -= f.force;
+    p.torque[i] -= lI*nxFt;
+    if (j >= 0)
+    {
+        p.force[j] += f.force;
+        p.torque[j] -= lJ*nxFt;
+    }
+    if (prm.rollingFriction > 0.0) applyRolling(prm, i, j, rEff, f.normalForce, dt);
 }
 
 
@@ -280,11 +382,8 @@ void DemSolver::detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& r
     const Superquadric& si = system_.particleShape(i);
     const Superquadric& sj = system_.particleShape(j);
     t.narrow = false;
-    if (si.isSphere() && sj.isSphere())
-    {
-        t.geometry = sphereSphere(p.position[i], si.a(), p.position[j], sj.a());
-        return;
-    }
+    // Sphere pairs: sphereSphereContact in the serial pass
+    if (si.isSphere() && sj.isSphere()) return;
     // Exact cylinder pairs skip the box test: last step's separating axis
     // (one closed-form evaluation) rejects a separated pair faster
     const bool exactPair = narrow_.exactCylinders && si.isCylinder() && sj.isCylinder();
@@ -325,10 +424,9 @@ void DemSolver::detectWall(ContactTask& t, const std::vector<Eigen::Matrix3d>& r
 {
     const ParticleState& p = system_.particles();
     const Superquadric& si = system_.particleShape(t.i);
-    const PlaneWall& w = system_.walls()[t.j];
-    t.geometry = si.isSphere()
-      ? spherePlane(p.position[t.i], si.a(), w)
-      : bodyPlane(BodyPose(si, p.position[t.i], rot[t.i]), w, narrow_);
+    // Spheres: sphereWallContact in the serial pass
+    if (si.isSphere()) return;
+    t.geometry = bodyPlane(BodyPose(si, p.position[t.i], rot[t.i]), system_.walls()[t.j], narrow_);
 }
 
 
@@ -393,34 +491,43 @@ void DemSolver::computeForces(double dt)
     }
     broad_.beginStep();
 
+    // Spheres (closed-form geometry and the law in one pass, no task)
+    const bool allSpheres = !anyNonSphere;
+    auto isSphere = [&](std::size_t i)
+    {
+        return allSpheres || system_.particleShape(i).isSphere();
+    };
+
     // ---- the serial part of a pair task: OBB cache, history, law, sums
     auto finishPair = [&](const ContactTask& t)
     {
         const std::size_t i = t.i, j = t.j;
+        if (isSphere(i) && isSphere(j))
+        {
+            sphereSphereContact(i, j, dt);
+            return;
+        }
         const ContactGeometry& g = t.geometry;
         const Superquadric& si = system_.particleShape(i);
         const Superquadric& sj = system_.particleShape(j);
         ++stats_.candidatePairs;
-        if (!(si.isSphere() && sj.isSphere()))
+        broad_.remember(t.key, t.hint, t.axis);
+        if (!t.narrow)
         {
-            broad_.remember(t.key, t.hint, t.axis);
-            if (!t.narrow)
-            {
-                ++stats_.obbRejected;
-                return;
-            }
-            if (!g.converged) ++stats_.notConverged;
-            if (!g.touching)
-            {
-                // Remember the normal for the warm start, no spring
-                ContactRecord& rec = history_.at(t.slot, t.key);
-                rec.normal = g.normal;
-                rec.xi.setZero();
-                rec.touching = false;
-                rec.stamp = evaluation_;
-            }
+            ++stats_.obbRejected;
+            return;
         }
-        if (!g.touching) return;
+        if (!g.converged) ++stats_.notConverged;
+        if (!g.touching)
+        {
+            // Remember the normal for the warm start, no spring
+            ContactRecord& rec = history_.at(t.slot, t.key);
+            rec.normal = g.normal;
+            rec.xi.setZero();
+            rec.touching = false;
+            rec.stamp = evaluation_;
+            return;
+        }
         ++stats_.particleContacts;
         stats_.maxRelativeOverlap = std::max
         (
@@ -431,6 +538,11 @@ void DemSolver::computeForces(double dt)
     };
     auto finishWall = [&](const ContactTask& t)
     {
+        if (isSphere(t.i))
+        {
+            sphereWallContact(t.i, t.j, dt);
+            return;
+        }
         const ContactGeometry& g = t.geometry;
         if (!g.touching) return;
         ++stats_.wallContacts;
@@ -462,21 +574,39 @@ void DemSolver::computeForces(double dt)
     pairTasks_.clear();
     wallTasks_.clear();
     // A candidate: detected and finished at once, or queued for detection
-    auto take = [&](ContactTask t, bool wall)
+    // (spheres too, so that the law runs in the same order)
+    auto takePair = [&](std::size_t i, std::size_t j)
     {
         if (!fused)
         {
-            (wall ? wallTasks_ : pairTasks_).push_back(t);
+            pairTasks_.push_back(makeTask(i, j, pairKey(i, j)));
         }
-        else if (wall)
+        else if (isSphere(i) && isSphere(j))
         {
-            detectWall(t, rot_);
-            finishWall(t);
+            sphereSphereContact(i, j, dt);
         }
         else
         {
+            ContactTask t = makeTask(i, j, pairKey(i, j));
             detectPair(t, rot_);
             finishPair(t);
+        }
+    };
+    auto takeWall = [&](std::size_t i, std::size_t w)
+    {
+        if (!fused)
+        {
+            wallTasks_.push_back(makeTask(i, w, wallKey(i, w)));
+        }
+        else if (isSphere(i))
+        {
+            sphereWallContact(i, w, dt);
+        }
+        else
+        {
+            ContactTask t = makeTask(i, w, wallKey(i, w));
+            detectWall(t, rot_);
+            finishWall(t);
         }
     };
 
@@ -487,7 +617,7 @@ void DemSolver::computeForces(double dt)
         if (p.mode[i] != MotionMode::Free && p.mode[j] != MotionMode::Free) continue;
         const double rij = rCache_[i] + rCache_[j];
         if ((p.position[j] - p.position[i]).squaredNorm() > rij*rij) continue;
-        take(makeTask(i, j, pairKey(i, j)), false);
+        takePair(i, j);
     }
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -495,7 +625,7 @@ void DemSolver::computeForces(double dt)
         for (std::size_t w = 0; w < walls.size(); ++w)
         {
             if (walls[w].signedDistance(p.position[i]) >= rCache_[i]) continue;
-            take(makeTask(i, w, wallKey(i, w)), true);
+            takeWall(i, w);
         }
     }
 

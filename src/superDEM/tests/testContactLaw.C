@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
+#include <vector>
 
 using namespace superDEM;
 using Eigen::Vector3d;
@@ -228,4 +230,151 @@ TEST(ContactLaw, TimeStepReport)
     EXPECT_NEAR(r.recommended, std::min(0.2*r.rayleigh, r.hertz/50), 1e-18);
     EXPECT_GT(r.relativeOverlap, 0.1);   // 10 m/s on E = 1e7 Pa is a deep impact
     EXPECT_THROW(s.dem.timeStep(0.0), std::invalid_argument);
+}
+
+
+namespace
+{
+
+//- Reference loads of an all-sphere system by the generic formulas: the
+//  closed-form geometry with its contact point, v + w x r at that point,
+//  the law with the springs of 'history', torques r x F
+void referenceLoads
+(
+    const ParticleSystem& ps,
+    const std::vector<ContactHistoryEntry>& history,
+    double dt,
+    std::vector<Vector3d>& F,
+    std::vector<Vector3d>& T
+)
+{
+    const ParticleState& p = ps.particles();
+    const MaterialTable& mt = ps.materials();
+    F.assign(p.size(), Vector3d::Zero());
+    T.assign(p.size(), Vector3d::Zero());
+    auto spring = [&](std::size_t i, std::size_t j, bool wall)
+    {
+        for (const ContactHistoryEntry& e : history)
+        {
+            if (e.first == i && e.second == j && e.wall == wall && e.touching) return e.spring;
+        }
+        return Vector3d(Vector3d::Zero());
+    };
+    auto apply = [&](std::size_t i, long j, int matJ, const ContactGeometry& g, Vector3d xi)
+    {
+        const HertzMindlinParameters prm = HertzMindlin::parameters
+        (
+            mt.material(p.material[i]), mt.material(matJ), mt.pair(p.material[i], matJ)
+        );
+        const Vector3d rI = g.point - p.position[i];
+        Vector3d uRel = -(p.velocity[i] + p.omega[i].cross(rI));
+        double rEff = ps.particleShape(i).a(), mEff = p.mass[i];
+        Vector3d rJ = Vector3d::Zero(), wRel = p.omega[i];
+        double iEff = p.inertia[i](0);
+        if (j >= 0)
+        {
+            rJ = g.point - p.position[j];
+            uRel += p.velocity[j] + p.omega[j].cross(rJ);
+            rEff = effectiveRadius(rEff, ps.particleShape(j).a());
+            mEff = effectiveMass(mEff, p.mass[j]);
+            wRel -= p.omega[j];
+            iEff = std::min(iEff, p.inertia[j](0));
+        }
+        const ContactForce f = HertzMindlin::force(prm, g.normal, g.overlap, uRel, rEff, mEff, dt, xi);
+        const Vector3d M = HertzMindlin::rollingTorque
+        (
+            prm.rollingFriction, rEff, f.normalForce, wRel, 0.5*iEff, dt
+        );
+        F[i] -= f.force;
+        T[i] += rI.cross(-f.force) + M;
+        if (j >= 0)
+        {
+            F[j] += f.force;
+            T[j] += rJ.cross(f.force) - M;
+        }
+    };
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const double ri = ps.particleShape(i).a();
+        for (std::size_t j = i + 1; j < p.size(); ++j)
+        {
+            const ContactGeometry g =
+                sphereSphere(p.position[i], ri, p.position[j], ps.particleShape(j).a());
+            if (g.touching) apply(i, static_cast<long>(j), p.material[j], g, spring(i, j, false));
+        }
+    }
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        for (std::size_t w = 0; w < ps.walls().size(); ++w)
+        {
+            const PlaneWall& wall = ps.walls()[w];
+            const ContactGeometry g = spherePlane(p.position[i], ps.particleShape(i).a(), wall);
+            if (g.touching) apply(i, -1, wall.material, g, spring(i, w, true));
+        }
+    }
+}
+
+} // anonymous namespace
+
+
+// The sphere path of DemSolver (no contact point, lever arms along the
+// normal, one cross product for the torques) against the generic formulas
+TEST(ContactLaw, SpherePathMatchesGenericFormulas)
+{
+    DemSolver dem;
+    ParticleSystem& ps = dem.system();
+    MaterialTable& mt = ps.materials();
+    const int a = mt.addMaterial(Material(772.5, 1e7, 0.3));
+    const int b = mt.addMaterial(Material(2500, 5e7, 0.25));
+    mt.setPair(a, a, 0.5, 0.4, 0.05);
+    mt.setPair(a, b, 0.7, 0.3, 0.02);
+    mt.setPair(b, b, 0.3, 0.5, 0.0);
+    const Vector3d lo(0, 0, 0), hi(0.0484, 0.0484, 0.0484);
+    ps.addBoxWalls(lo, hi, a);
+    const int small = ps.addShape(Superquadric::sphere(3.4e-3));
+    const int large = ps.addShape(Superquadric::sphere(3.6e-3));
+    // A jittered lattice with spacing below the diameters: many contacts,
+    // the outer layer pressed into the walls
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const double h = 6.9e-3;
+    for (int ix = 0; ix < 7; ++ix)
+    for (int iy = 0; iy < 7; ++iy)
+    for (int iz = 0; iz < 7; ++iz)
+    {
+        const bool big = u(rng) > 0.0;
+        const Vector3d x =
+            Vector3d(3.5e-3 + ix*h, 3.5e-3 + iy*h, 3.5e-3 + iz*h) + 2e-4*Vector3d(u(rng), u(rng), u(rng));
+        const Vector3d v = 0.05*Vector3d(u(rng), u(rng), u(rng));
+        const Vector3d w = 20.0*Vector3d(u(rng), u(rng), u(rng));
+        ps.addParticle(big ? large : small, (ix + iy) % 2 ? a : b, x,
+                       Eigen::Quaterniond::Identity(), v, w);
+    }
+    const double dt = 1e-6;
+    dem.advance(dt, 20);   // springs loaded, some contacts sliding
+    ASSERT_GT(dem.statistics().particleContacts, 300u);
+    ASSERT_GT(dem.statistics().wallContacts, 50u);
+
+    const std::vector<ContactHistoryEntry> history = dem.contactHistory();
+    std::vector<Vector3d> F, T;
+    referenceLoads(ps, history, dt, F, T);
+    dem.computeForces(dt);
+    const ParticleState& p = ps.particles();
+    double fScale = 0.0, tScale = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        fScale = std::max(fScale, F[i].norm());
+        tScale = std::max(tScale, T[i].norm());
+    }
+    ASSERT_GT(tScale, 0.0);
+    double fErr = 0.0, tErr = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        fErr = std::max(fErr, (p.force[i] - F[i]).norm()/fScale);
+        tErr = std::max(tErr, (p.torque[i] - T[i]).norm()/tScale);
+    }
+    std::printf("sphere path: %zu + %zu contacts, force error %.1e, torque error %.1e\n",
+                dem.statistics().particleContacts, dem.statistics().wallContacts, fErr, tErr);
+    EXPECT_LT(fErr, 1e-12);
+    EXPECT_LT(tErr, 1e-12);
 }

@@ -334,6 +334,40 @@ private:
     //  or with wall t.j)
     void applyContact(const ContactTask& t, bool wallContact, double dt);
 
+    //- Rolling resistance of a contact with j (j < 0: a wall)
+    void applyRolling
+    (
+        const HertzMindlinParameters& prm,
+        std::size_t i,
+        long j,
+        double rEff,
+        double normalForce,
+        double dt
+    );
+
+    //- Sphere pair candidate i < j: closed-form detection and the law in
+    //  one pass (no task, no contact point; the result of detectPair and
+    //  applyContact to round-off)
+    void sphereSphereContact(std::size_t i, std::size_t j, double dt);
+
+    //- Sphere i against wall w, likewise
+    void sphereWallContact(std::size_t i, std::size_t w, double dt);
+
+    //- The law for a touching sphere contact (j < 0: with a wall of
+    //  material matJ) along the normal n from i to j; the contact point
+    //  lies on the centre line midway between the surfaces, so every lever
+    //  arm is parallel to n
+    void sphereLaw
+    (
+        std::size_t i,
+        long j,
+        int matJ,
+        std::uint64_t key,
+        const Eigen::Vector3d& n,
+        double overlap,
+        double dt
+    );
+
     OrientedBox box(std::size_t i) const;
 
     //- Effective contact radius of a shape
