@@ -702,6 +702,12 @@ void DemSolver::advance(double dt, int nSubSteps)
             for (long k = 0; k < nl; ++k)
             {
                 const std::size_t i = static_cast<std::size_t>(k);
+                if (Integrator::freeIsotropic(p, i))
+                {
+                    Integrator::kickIsotropic(p, i, totalForce(i), totalTorque(i), 0.5*dt);
+                    Integrator::driftIsotropic(p, i, dt);
+                    continue;
+                }
                 Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt);
                 Integrator::drift(p, i, dt);
             }
@@ -716,6 +722,10 @@ void DemSolver::advance(double dt, int nSubSteps)
             if (haveRotations)
             {
                 Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt, rot_[i]);
+            }
+            else if (Integrator::freeIsotropic(p, i))
+            {
+                Integrator::kickIsotropic(p, i, totalForce(i), totalTorque(i), 0.5*dt);
             }
             else
             {

@@ -100,6 +100,37 @@ public:
 
     //- Quaternion of the rotation by the vector theta (axis * angle)
     static Eigen::Quaterniond rotationQuaternion(const Eigen::Vector3d& theta);
+
+    //- True for a Free body with isotropic inertia (a sphere): it takes
+    //  kickIsotropic and driftIsotropic
+    static bool freeIsotropic(const ParticleState& p, std::size_t i)
+    {
+        const Eigen::Vector3d& I = p.inertia[i];
+        return p.mode[i] == MotionMode::Free && I(0) == I(1) && I(1) == I(2);
+    }
+
+    //- kick of a freeIsotropic body (the same bits, inline: no frames)
+    static void kickIsotropic
+    (
+        ParticleState& p,
+        std::size_t i,
+        const Eigen::Vector3d& F,
+        const Eigen::Vector3d& T,
+        double h
+    )
+    {
+        p.velocity[i] += (h/p.mass[i])*F;
+        p.omega[i] += (h/p.inertia[i](0))*T;
+    }
+
+    //- drift of a freeIsotropic body (the same bits): omega is constant
+    //  and the body turns about it
+    static void driftIsotropic(ParticleState& p, std::size_t i, double dt)
+    {
+        p.position[i] += dt*p.velocity[i];
+        p.orientation[i] =
+            (rotationQuaternion(dt*p.omega[i])*p.orientation[i]).normalized();
+    }
 };
 
 } // End namespace superDEM
