@@ -737,16 +737,6 @@ void DemSolver::advance(double dt, int nSubSteps)
 }
 
 
-std::size_t DemSolver::ContactTable::slot(std::uint64_t key) const
-{
-    // Eight home slots per first particle: the records of particle i lie
-    // together and the force loop (pairs in increasing i) walks through
-    // memory in order instead of missing the cache on every contact
-    const std::uint64_t mask = (std::uint64_t(1) << bits_) - 1;
-    return static_cast<std::size_t>((((key >> 32) << 3) + (key & 7)) & mask);
-}
-
-
 void DemSolver::ContactTable::rehash(int bits)
 {
     std::vector<std::uint64_t> keys;
@@ -764,7 +754,7 @@ void DemSolver::ContactTable::rehash(int bits)
 }
 
 
-DemSolver::ContactRecord& DemSolver::ContactTable::operator[](std::uint64_t key)
+DemSolver::ContactRecord& DemSolver::ContactTable::probe(std::uint64_t key)
 {
     if (4*(count_ + 1) > keys_.size()) rehash(std::max(10, bits_ + 1));
     const std::size_t mask = keys_.size() - 1;

@@ -247,8 +247,17 @@ private:
         ContactTable() : bits_(0), count_(0) {}
 
         //- The record of key, inserted zero-initialised if absent (the
-        //  reference is valid until the next insertion)
-        ContactRecord& operator[](std::uint64_t key);
+        //  reference is valid until the next insertion). Inline when the
+        //  key sits in its home slot, as most contacts do
+        ContactRecord& operator[](std::uint64_t key)
+        {
+            if (!keys_.empty())
+            {
+                const std::size_t s = slot(key);
+                if (keys_[s] == key) return recs_[s];
+            }
+            return probe(key);
+        }
 
         //- The record of key, or nullptr
         ContactRecord* find(std::uint64_t key);
@@ -281,7 +290,20 @@ private:
     private:
 
         static std::uint64_t emptyKey() { return ~static_cast<std::uint64_t>(0); }
-        std::size_t slot(std::uint64_t key) const;
+
+        //- Home slot of key. Eight per first particle: the records of
+        //  particle i lie together and the force loop (pairs in increasing
+        //  i) walks through memory in order instead of missing the cache on
+        //  every contact
+        std::size_t slot(std::uint64_t key) const
+        {
+            const std::uint64_t mask = (std::uint64_t(1) << bits_) - 1;
+            return static_cast<std::size_t>((((key >> 32) << 3) + (key & 7)) & mask);
+        }
+
+        //- operator[] past the home slot (rehashes first when the table
+        //  would be more than a quarter full)
+        ContactRecord& probe(std::uint64_t key);
         void rehash(int bits);
         //- Remove the record in slot s
         void erase(std::size_t s);
