@@ -1,6 +1,7 @@
 // Hertz-Mindlin contact law (see ContactLaw.H)
 
 #include "superDEM/ContactLaw.H"
+#include "HertzMindlinForce.H"
 
 #include <algorithm>
 #include <cmath>
@@ -82,48 +83,7 @@ ContactForce HertzMindlin::force
     Eigen::Vector3d& xi
 )
 {
-    ContactForce out;
-    const double sqrtRd = std::sqrt(rEff*delta);
-    const double Sn = prm.normalStiffness*sqrtRd;
-    const double St = prm.tangentialStiffness*sqrtRd;
-    // eta_t = eta_n sqrt(St/Sn), and St/Sn is constant per material pair
-    const double etaN = prm.normalDamping*std::sqrt(sqrtRd*mEff);
-    const double etaT = prm.dampingRatio*etaN;
-
-    const double un = uRel.dot(n);
-    const Eigen::Vector3d ut = uRel - un*n;
-
-    // Elastic part 4/3 E* sqrt(R*) delta^1.5 = (2/3) S_n delta (= hertzForce)
-    double Fn = (2.0/3.0)*Sn*delta - etaN*un;
-    if (prm.limitAttraction && Fn < 0.0) Fn = 0.0;
-
-    // Keep the spring in the current tangent plane, preserving its length
-    const double len0Sqr = xi.squaredNorm();
-    if (len0Sqr > 0.0)
-    {
-        xi -= xi.dot(n)*n;
-        const double len1Sqr = xi.squaredNorm();
-        if (len1Sqr > 0.0) xi *= std::sqrt(len0Sqr/len1Sqr);
-    }
-    xi += dt*ut;
-
-    Eigen::Vector3d Ft = -St*xi - etaT*ut;
-    // Coulomb cap on the repulsive part only: an attractive (damping-
-    // dominated) normal force at the end of a contact carries no friction
-    const double cap = prm.friction*std::max(Fn, 0.0);
-    const double ftSqr = Ft.squaredNorm();
-    out.sliding = false;
-    if (ftSqr > cap*cap)
-    {
-        Ft *= cap/std::sqrt(ftSqr);
-        xi = (St > 0.0) ? Eigen::Vector3d(-(Ft + etaT*ut)/St) : Eigen::Vector3d::Zero();
-        out.sliding = true;
-    }
-
-    out.normalForce = Fn;
-    out.tangentialForce = Ft;
-    out.force = Fn*n + Ft;
-    return out;
+    return hertzMindlinForce(prm, n, delta, uRel, rEff, mEff, dt, xi);
 }
 
 } // End namespace superDEM

@@ -2,6 +2,7 @@
 
 #include "superDEM/DemSolver.H"
 #include "superDEM/Integrator.H"
+#include "HertzMindlinForce.H"
 
 #include <algorithm>
 #include <cmath>
@@ -327,7 +328,9 @@ void DemSolver::sphereLaw
     rec.stamp = evaluation_;
     rec.normal = n;
 
-    const ContactForce f = HertzMindlin::force
+    // (the kernel, not HertzMindlin::force: inlined here, its one use in
+    // this file)
+    const ContactForce f = hertzMindlinForce
     (
         prm, n, overlap, uRel, rEff, mEff, dt, rec.xi
     );
