@@ -45,6 +45,7 @@ DemSolver::DemSolver()
     forcesValid_(false),
     time_(0.0),
     skin_(0.0),
+    wallsBuilt_(0),
     lawCacheMaterials_(0),
     threads_(0),
     rotationsCurrent_(false)
@@ -433,6 +434,28 @@ void DemSolver::detectWall(ContactTask& t, const std::vector<Eigen::Matrix3d>& r
 }
 
 
+void DemSolver::buildWallList()
+{
+    // A particle is within skin/2 of xBuild_ until the next build, and the
+    // signed distance changes by at most as much: a wall further than
+    // r + skin/2 cannot be a candidate before then (r + skin: margin for
+    // round-off)
+    const std::vector<PlaneWall>& walls = system_.walls();
+    wallList_.clear();
+    for (std::size_t i = 0; i < xBuild_.size(); ++i)
+    {
+        for (std::size_t w = 0; w < walls.size(); ++w)
+        {
+            if (walls[w].signedDistance(xBuild_[i]) < rCache_[i] + skin_)
+            {
+                wallList_.emplace_back(static_cast<int>(i), static_cast<int>(w));
+            }
+        }
+    }
+    wallsBuilt_ = walls.size();
+}
+
+
 void DemSolver::computeForces(double dt)
 {
     ParticleState& p = system_.particles();
@@ -476,10 +499,12 @@ void DemSolver::computeForces(double dt)
     double rMax = 0.0;
     for (std::size_t i = 0; i < n; ++i) rMax = std::max(rMax, rCache_[i]);
 
-    // A single particle has no pairs: no neighbour search at all
-    if (n > 1)
+    // Verlet lists of particle pairs and particle-wall candidates (a
+    // single particle has no pairs: no neighbour search at all)
+    const std::vector<PlaneWall>& walls = system_.walls();
     {
-        bool rebuild = xBuild_.size() != n || !(skin_ > 0.0);
+        bool rebuild =
+            xBuild_.size() != n || !(skin_ > 0.0) || wallsBuilt_ != walls.size();
         for (std::size_t i = 0; i < n && !rebuild; ++i)
         {
             rebuild =
@@ -489,7 +514,8 @@ void DemSolver::computeForces(double dt)
         {
             skin_ = 0.1*rMax;
             xBuild_.assign(p.position.begin(), p.position.end());
-            neighbours_.build(xBuild_, rCache_, skin_);
+            if (n > 1) neighbours_.build(xBuild_, rCache_, skin_);
+            buildWallList();
         }
     }
     broad_.beginStep();
@@ -573,7 +599,6 @@ void DemSolver::computeForces(double dt)
     // (serial, cheap), detection (parallel), then the serial part in the
     // serial order.
     const bool fused = nThreads <= 1;
-    const std::vector<PlaneWall>& walls = system_.walls();
     pairTasks_.clear();
     wallTasks_.clear();
     // A candidate: detected and finished at once, or queued for detection
@@ -622,14 +647,12 @@ void DemSolver::computeForces(double dt)
         if ((p.position[j] - p.position[i]).squaredNorm() > rij*rij) continue;
         takePair(i, j);
     }
-    for (std::size_t i = 0; i < n; ++i)
+    for (const NeighbourSearch::Pair& pw : wallList_)
     {
+        const std::size_t i = pw.first, w = pw.second;
         if (p.mode[i] != MotionMode::Free) continue;
-        for (std::size_t w = 0; w < walls.size(); ++w)
-        {
-            if (walls[w].signedDistance(p.position[i]) >= rCache_[i]) continue;
-            takeWall(i, w);
-        }
+        if (walls[w].signedDistance(p.position[i]) >= rCache_[i]) continue;
+        takeWall(i, w);
     }
 
     if (!fused)

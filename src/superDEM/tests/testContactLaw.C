@@ -378,3 +378,27 @@ TEST(ContactLaw, SpherePathMatchesGenericFormulas)
     EXPECT_LT(fErr, 1e-12);
     EXPECT_LT(tErr, 1e-12);
 }
+
+
+// The particle-wall candidates are listed with the neighbour list: a wall
+// added between two evaluations is still seen, and so is a particle moved
+// to a wall by hand
+TEST(ContactLaw, WallCandidatesFollowNewWallsAndMoves)
+{
+    Bench s;
+    init(s, 0.5, 0.3);
+    ParticleSystem& ps = s.dem.system();
+    ps.addParticle(s.sphere, s.mat, Vector3d(0, 0, 0.1));
+    ps.addParticle(s.sphere, s.mat, Vector3d(0, 0.5, 0.1));
+    s.dem.computeForces(1e-6);
+    EXPECT_EQ(s.dem.statistics().wallContacts, 0u);
+    ps.addWall(PlaneWall(Vector3d(0, 0, 0.1 - R + 1e-5), Vector3d(0, 0, 1), s.mat));
+    s.dem.computeForces(1e-6);
+    EXPECT_EQ(s.dem.statistics().wallContacts, 2u);
+    ps.particles().position[1] = Vector3d(0, 0.5, 0.5);
+    s.dem.computeForces(1e-6);
+    EXPECT_EQ(s.dem.statistics().wallContacts, 1u);
+    ps.particles().position[1] = Vector3d(0, 0.5, 0.1);
+    s.dem.computeForces(1e-6);
+    EXPECT_EQ(s.dem.statistics().wallContacts, 2u);
+}

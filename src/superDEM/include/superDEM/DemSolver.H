@@ -421,6 +421,14 @@ private:
     std::vector<Eigen::Vector3d> xBuild_;
     double skin_;
 
+    //- Particle-wall candidates of the last build (particle, wall) in
+    //  increasing order, and the number of walls then
+    std::vector<NeighbourSearch::Pair> wallList_;
+    std::size_t wallsBuilt_;
+
+    //- Rebuild wallList_ at xBuild_
+    void buildWallList();
+
     //- Law parameters per material pair (n x n), refreshed every
     //  computeForces() (materials may be edited between calls)
     std::vector<HertzMindlinParameters> lawCache_;
