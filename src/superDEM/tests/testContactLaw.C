@@ -266,19 +266,21 @@ void referenceLoads
         (
             mt.material(p.material[i]), mt.material(matJ), mt.pair(p.material[i], matJ)
         );
+        // Fixed and Prescribed bodies: infinite mass and inertia
+        auto free = [&](std::size_t k) { return p.mode[k] == MotionMode::Free; };
         const Vector3d rI = g.point - p.position[i];
         Vector3d uRel = -(p.velocity[i] + p.omega[i].cross(rI));
-        double rEff = ps.particleShape(i).a(), mEff = p.mass[i];
+        double rEff = ps.particleShape(i).a(), mEff = free(i) ? p.mass[i] : -1.0;
         Vector3d rJ = Vector3d::Zero(), wRel = p.omega[i];
-        double iEff = p.inertia[i](0);
+        double iEff = free(i) ? p.inertia[i](0) : 1e300;
         if (j >= 0)
         {
             rJ = g.point - p.position[j];
             uRel += p.velocity[j] + p.omega[j].cross(rJ);
             rEff = effectiveRadius(rEff, ps.particleShape(j).a());
-            mEff = effectiveMass(mEff, p.mass[j]);
+            mEff = effectiveMass(mEff, free(j) ? p.mass[j] : -1.0);
             wRel -= p.omega[j];
-            iEff = std::min(iEff, p.inertia[j](0));
+            if (free(j)) iEff = std::min(iEff, p.inertia[j](0));
         }
         const ContactForce f = HertzMindlin::force(prm, g.normal, g.overlap, uRel, rEff, mEff, dt, xi);
         const Vector3d M = HertzMindlin::rollingTorque
@@ -298,6 +300,7 @@ void referenceLoads
         const double ri = ps.particleShape(i).a();
         for (std::size_t j = i + 1; j < p.size(); ++j)
         {
+            if (p.mode[i] != MotionMode::Free && p.mode[j] != MotionMode::Free) continue;
             const ContactGeometry g =
                 sphereSphere(p.position[i], ri, p.position[j], ps.particleShape(j).a());
             if (g.touching) apply(i, static_cast<long>(j), p.material[j], g, spring(i, j, false));
@@ -305,6 +308,7 @@ void referenceLoads
     }
     for (std::size_t i = 0; i < p.size(); ++i)
     {
+        if (p.mode[i] != MotionMode::Free) continue;
         for (std::size_t w = 0; w < ps.walls().size(); ++w)
         {
             const PlaneWall& wall = ps.walls()[w];
@@ -318,7 +322,8 @@ void referenceLoads
 
 
 // The sphere path of DemSolver (no contact point, lever arms along the
-// normal, one cross product for the torques) against the generic formulas
+// normal, one cross product for the torques) against the generic formulas,
+// with Free, Fixed and Prescribed bodies
 TEST(ContactLaw, SpherePathMatchesGenericFormulas)
 {
     DemSolver dem;
@@ -347,8 +352,12 @@ TEST(ContactLaw, SpherePathMatchesGenericFormulas)
             Vector3d(3.5e-3 + ix*h, 3.5e-3 + iy*h, 3.5e-3 + iz*h) + 2e-4*Vector3d(u(rng), u(rng), u(rng));
         const Vector3d v = 0.05*Vector3d(u(rng), u(rng), u(rng));
         const Vector3d w = 20.0*Vector3d(u(rng), u(rng), u(rng));
+        // a few held bodies: Fixed ones and Prescribed ones (at rest)
+        const int k = (ix*7 + iy)*7 + iz;
+        const MotionMode mode =
+            k % 23 == 0 ? MotionMode::Fixed : k % 29 == 0 ? MotionMode::Prescribed : MotionMode::Free;
         ps.addParticle(big ? large : small, (ix + iy) % 2 ? a : b, x,
-                       Eigen::Quaterniond::Identity(), v, w);
+                       Eigen::Quaterniond::Identity(), v, w, mode);
     }
     const double dt = 1e-6;
     dem.advance(dt, 20);   // springs loaded, some contacts sliding

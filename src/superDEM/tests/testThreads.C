@@ -82,3 +82,52 @@ TEST(Threads, SameBitsWithOneAndTwoThreads)
         EXPECT_TRUE((pa.position[i].array() > 0.0).all() && (pa.position[i].array() < Eigen::Array3d(0.03, 0.03, 0.06)).all()) << i;
     }
 }
+
+
+// All spheres: the sphere pairs and walls are queued with threads and
+// finished in the serial order, as in the one-thread pass
+TEST(Threads, SameBitsWithOneAndTwoThreadsSpheresOnly)
+{
+    auto run = [](int threads, std::size_t& seen)
+    {
+        DemSolver dem;
+        dem.setThreads(threads);
+        ParticleSystem& ps = dem.system();
+        const int mat = ps.materials().addMaterial(Material(772.5, 1e7, 0.3));
+        ps.materials().setPair(mat, mat, 0.5, 0.4, 0.02);
+        const Vector3d lo(0, 0, 0), hi(0.03, 0.03, 0.04);
+        ps.addBoxWalls(lo, hi, mat);
+        Insertion ins(5);
+        ParticleTemplate t;
+        t.material = mat;
+        t.shape = ps.addShape(Superquadric::sphere(2.5e-3));
+        ins.randomSequential(ps, t, lo, hi, 80, 2000);
+        t.shape = ps.addShape(Superquadric::sphere(1.8e-3));
+        ins.randomSequential(ps, t, lo, hi, 40, 2000);
+        dem.setGravity(Vector3d(0, 0, -100.0));
+        const double dt = dem.recommendedTimeStep(1.0);
+        seen = 0;
+        for (int k = 0; k < 2000; ++k)
+        {
+            dem.advance(dt, 1);
+            seen += dem.statistics().particleContacts + dem.statistics().wallContacts;
+        }
+        return dem;
+    };
+    std::size_t seenA = 0, seenB = 0;
+    const DemSolver a = run(1, seenA), b = run(2, seenB);
+    const ParticleState& pa = a.system().particles();
+    const ParticleState& pb = b.system().particles();
+    ASSERT_EQ(pa.size(), pb.size());
+    ASSERT_GT(pa.size(), 100u);
+    for (std::size_t i = 0; i < pa.size(); ++i)
+    {
+        EXPECT_EQ(pa.position[i], pb.position[i]) << i;
+        EXPECT_EQ(pa.velocity[i], pb.velocity[i]) << i;
+        EXPECT_EQ(pa.omega[i], pb.omega[i]) << i;
+        EXPECT_EQ(pa.orientation[i].coeffs(), pb.orientation[i].coeffs()) << i;
+    }
+    EXPECT_EQ(seenA, seenB);
+    EXPECT_GT(seenA, 5000u);
+    std::printf("sphere pour: %zu contact-steps\n", seenA);
+}
