@@ -265,12 +265,13 @@ void DemSolver::sphereSphereContact(std::size_t i, std::size_t j, double dt)
     const Eigen::Vector3d d = p.position[j] - p.position[i];
     const double dist = d.norm();
     const double overlap = rI + rJ - dist;
-    if (!(overlap > 0.0)) return;   // (dist > 0 then: radii are > 0)
+    if (!(overlap > 0.0)) return;
     ++stats_.particleContacts;
     stats_.maxRelativeOverlap =
         std::max(stats_.maxRelativeOverlap, overlap/std::min(rI, rJ));
     // The contact point lies midway between the surfaces on the centre line
-    const Eigen::Vector3d n = d/dist;
+    // (coincident centres: along z, as sphereSphere)
+    const Eigen::Vector3d n = dist > 0.0 ? Eigen::Vector3d(d/dist) : Eigen::Vector3d::UnitZ();
     sphereLaw(i, static_cast<long>(j), p.material[j], pairKey(i, j), n, overlap, dt);
 }
 

@@ -411,3 +411,21 @@ TEST(ContactLaw, WallCandidatesFollowNewWallsAndMoves)
     s.dem.computeForces(1e-6);
     EXPECT_EQ(s.dem.statistics().wallContacts, 2u);
 }
+
+
+// Coincident sphere centres: pushed apart along z (sphereSphere's normal),
+// finite forces
+TEST(ContactLaw, CoincidentSpheresPushAlongZ)
+{
+    Bench s;
+    init(s, 0.5, 0.4);
+    ParticleSystem& ps = s.dem.system();
+    ps.addParticle(s.sphere, s.mat, Vector3d(0.1, 0.1, 0.1));
+    ps.addParticle(s.sphere, s.mat, Vector3d(0.1, 0.1, 0.1));
+    s.dem.computeForces(1e-6);
+    const ParticleState& p = ps.particles();
+    ASSERT_TRUE(p.force[1].allFinite());
+    EXPECT_GT(p.force[1].z(), 0.0);
+    EXPECT_EQ(p.force[1].head<2>().norm(), 0.0);
+    EXPECT_EQ((p.force[0] + p.force[1]).norm(), 0.0);
+}
