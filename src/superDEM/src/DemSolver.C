@@ -415,7 +415,8 @@ void DemSolver::detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& r
     const ContactRecord* found =
         t.slot < history_.capacity() ? &history_.record(t.slot) : nullptr;
     const Eigen::Vector3d* warm = (found && live(*found)) ? &found->normal : nullptr;
-    const BodyPose A(si, p.position[i], rot[i]), B(sj, p.position[j], rot[j]);
+    const BodyPose& A = poses_[i];
+    const BodyPose& B = poses_[j];
     // (cylinder pairs straight to their path: bodyBody's frame is the
     // generic iteration's)
     t.geometry = exactPair
@@ -425,13 +426,11 @@ void DemSolver::detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& r
 }
 
 
-void DemSolver::detectWall(ContactTask& t, const std::vector<Eigen::Matrix3d>& rot) const
+void DemSolver::detectWall(ContactTask& t) const
 {
-    const ParticleState& p = system_.particles();
-    const Superquadric& si = system_.particleShape(t.i);
     // Spheres: sphereWallContact in the serial pass
-    if (si.isSphere()) return;
-    t.geometry = bodyPlane(BodyPose(si, p.position[t.i], rot[t.i]), system_.walls()[t.j], narrow_);
+    if (system_.particleShape(t.i).isSphere()) return;
+    t.geometry = bodyPlane(poses_[t.i], system_.walls()[t.j], narrow_);
 }
 
 
@@ -479,6 +478,7 @@ void DemSolver::computeForces(double dt)
     const bool rotationsCurrent = rotationsCurrent_ && rot_.size() == (anyNonSphere ? n : 0);
     rotationsCurrent_ = false;
     rot_.resize(anyNonSphere ? n : 0);
+    rotOrientation_.resize(rot_.size());
     // Radii per shape: the volume-equivalent one costs a cbrt and more
     shapeRadius_.resize(system_.nShapes());
     shapeContactRadius_.resize(system_.nShapes());
@@ -493,12 +493,26 @@ void DemSolver::computeForces(double dt)
         const std::size_t i = static_cast<std::size_t>(k);
         p.force[i].setZero();
         p.torque[i].setZero();
-        if (anyNonSphere && !rotationsCurrent) rot_[i] = system_.rotation(i);
+        if (anyNonSphere && !rotationsCurrent)
+        {
+            rot_[i] = system_.rotation(i);
+            rotOrientation_[i] = p.orientation[i];
+        }
         rCache_[i] = shapeRadius_[p.shape[i]];
         radiusCache_[i] = shapeContactRadius_[p.shape[i]];
     }
     double rMax = 0.0;
     for (std::size_t i = 0; i < n; ++i) rMax = std::max(rMax, rCache_[i]);
+    // Poses for the narrow phase: made once here, not twice per pair
+    poses_.clear();
+    if (anyNonSphere)
+    {
+        poses_.reserve(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            poses_.emplace_back(system_.particleShape(i), p.position[i], rot_[i]);
+        }
+    }
 
     // Verlet lists of particle pairs and particle-wall candidates (a
     // single particle has no pairs: no neighbour search at all)
@@ -634,7 +648,7 @@ void DemSolver::computeForces(double dt)
         else
         {
             ContactTask t = makeTask(i, w, wallKey(i, w));
-            detectWall(t, rot_);
+            detectWall(t);
             finishWall(t);
         }
     };
@@ -672,7 +686,7 @@ void DemSolver::computeForces(double dt)
 #ifdef _OPENMP
             #pragma omp for schedule(dynamic, 32)
 #endif
-            for (long k = 0; k < nWalls; ++k) detectWall(wallTasks_[k], rot_);
+            for (long k = 0; k < nWalls; ++k) detectWall(wallTasks_[k]);
         }
 
         // ---- history, law and force sums (serial, in the serial order)
@@ -717,10 +731,16 @@ void DemSolver::advance(double dt, int nSubSteps)
             for (long k = 0; k < nl; ++k)
             {
                 const std::size_t i = static_cast<std::size_t>(k);
+                // (the last step's rotation, unless the orientation was
+                // changed from outside since)
                 Eigen::Matrix3d& R = rot_[i];
-                R = system_.rotation(i);
+                if (!(rotOrientation_[i].coeffs() == p.orientation[i].coeffs()))
+                {
+                    R = system_.rotation(i);
+                }
                 Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt, R);
                 Integrator::drift(p, i, dt, R);
+                rotOrientation_[i] = p.orientation[i];
             }
             rotationsCurrent_ = true;
         }

@@ -350,7 +350,7 @@ private:
     void detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& rot) const;
 
     //- Detection of one wall task (thread-safe)
-    void detectWall(ContactTask& t, const std::vector<Eigen::Matrix3d>& rot) const;
+    void detectWall(ContactTask& t) const;
 
     //- Apply the law for the detected contact of task t (a particle pair,
     //  or with wall t.j)
@@ -446,6 +446,12 @@ private:
 
     //- Rotation matrices of the current evaluation
     std::vector<Eigen::Matrix3d> rot_;
+    //- The orientation each rotation of rot_ was made from (advance()
+    //  makes it again only where the orientation has been changed since)
+    QuaternionList rotOrientation_;
+    //- Poses (shape, centre, rotation) of the current evaluation for the
+    //  narrow phase (none for all-sphere systems)
+    std::vector<BodyPose> poses_;
     //- True when rot_ already holds the rotations of the current
     //  orientations (advance() fills it in the drift; computeForces resets)
     bool rotationsCurrent_;
