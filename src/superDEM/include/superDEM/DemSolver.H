@@ -9,7 +9,9 @@ Description
     Contact forces: linked-cell candidates (bounding spheres) -> oriented
     box separating-axis test (cached axis) -> narrow phase (point, normal,
     overlap; warm-started from the pair history) -> Hertz-Mindlin law.
-    Walls are infinite planes. Total load on particle i:
+    Sphere pairs and sphere-wall contacts take one pass instead (closed
+    form and law, no box test, no contact point). Walls are infinite
+    planes; their candidates are listed with the Verlet list. Total load on particle i:
         F = F_contact + F_external + (m - rho_f V) g      (eq. 2.9)
         T = T_contact + T_external                      (world frame)
     External loads (fluid force and torque about the centre, world frame)
