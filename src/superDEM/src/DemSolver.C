@@ -2,6 +2,7 @@
 
 #include "superDEM/DemSolver.H"
 #include "superDEM/Integrator.H"
+#include "HertzMindlinForce.H"
 
 #include <algorithm>
 #include <cmath>
@@ -44,6 +45,7 @@ DemSolver::DemSolver()
     forcesValid_(false),
     time_(0.0),
     skin_(0.0),
+    wallsBuilt_(0),
     lawCacheMaterials_(0),
     threads_(0),
     rotationsCurrent_(false)
@@ -228,18 +230,123 @@ void DemSolver::applyContact(const ContactTask& t, bool wallContact, double dt)
         p.torque[j] += rJ.cross(f.force);
     }
 
-    if (prm.rollingFriction > 0.0)
+    if (prm.rollingFriction > 0.0) applyRolling(prm, i, j, rEff, f.normalForce, dt);
+}
+
+
+void DemSolver::applyRolling
+(
+    const HertzMindlinParameters& prm,
+    std::size_t i,
+    long j,
+    double rEff,
+    double normalForce,
+    double dt
+)
+{
+    ParticleState& p = system_.particles();
+    const Eigen::Vector3d wRel = p.omega[i] - (j >= 0 ? p.omega[j] : Eigen::Vector3d::Zero());
+    double iEff = p.mode[i] == MotionMode::Free ? p.inertia[i].minCoeff() : 1e300;
+    if (j >= 0 && p.mode[j] == MotionMode::Free) iEff = std::min(iEff, p.inertia[j].minCoeff());
+    const Eigen::Vector3d M = HertzMindlin::rollingTorque
+    (
+        prm.rollingFriction, rEff, normalForce, wRel, 0.5*iEff, dt
+    );
+    p.torque[i] += M;
+    if (j >= 0) p.torque[j] -= M;
+}
+
+
+void DemSolver::sphereSphereContact(std::size_t i, std::size_t j, double dt)
+{
+    const ParticleState& p = system_.particles();
+    ++stats_.candidatePairs;
+    const double rI = radiusCache_[i], rJ = radiusCache_[j];
+    const Eigen::Vector3d d = p.position[j] - p.position[i];
+    const double dist = d.norm();
+    const double overlap = rI + rJ - dist;
+    if (!(overlap > 0.0)) return;
+    ++stats_.particleContacts;
+    stats_.maxRelativeOverlap =
+        std::max(stats_.maxRelativeOverlap, overlap/std::min(rI, rJ));
+    // The contact point lies midway between the surfaces on the centre line
+    // (coincident centres: along z, as sphereSphere)
+    const Eigen::Vector3d n = dist > 0.0 ? Eigen::Vector3d(d/dist) : Eigen::Vector3d::UnitZ();
+    sphereLaw(i, static_cast<long>(j), p.material[j], pairKey(i, j), n, overlap, dt);
+}
+
+
+void DemSolver::sphereWallContact(std::size_t i, std::size_t w, double dt)
+{
+    const ParticleState& p = system_.particles();
+    const PlaneWall& wall = system_.walls()[w];
+    const double overlap = radiusCache_[i] - wall.signedDistance(p.position[i]);
+    if (!(overlap > 0.0)) return;
+    ++stats_.wallContacts;
+    stats_.maxRelativeOverlap =
+        std::max(stats_.maxRelativeOverlap, overlap/radiusCache_[i]);
+    sphereLaw(i, -1, wall.material, wallKey(i, w), -wall.normal, overlap, dt);
+}
+
+
+void DemSolver::sphereLaw
+(
+    std::size_t i,
+    long j,
+    int matJ,
+    std::uint64_t key,
+    const Eigen::Vector3d& n,
+    double overlap,
+    double dt
+)
+{
+    ParticleState& p = system_.particles();
+    const int matI = p.material[i];
+    const HertzMindlinParameters& prm = lawCache_[matI*lawCacheMaterials_ + matJ];
+    if (std::isnan(prm.youngsModulus)) system_.materials().pair(matI, matJ);  // throws
+
+    // Lever arms from the centres to the contact point (i: +lI n, j: -lJ n)
+    const double lI = radiusCache_[i] - 0.5*overlap;
+    double rEff = radiusCache_[i];
+    double mEff = massForContact(p, i);
+    // Velocity of j minus that of i at the contact point
+    Eigen::Vector3d uRel = -p.velocity[i];
+    Eigen::Vector3d spin = lI*p.omega[i];
+    double lJ = 0.0;
+    if (j >= 0)
     {
-        const Eigen::Vector3d wRel = p.omega[i] - (j >= 0 ? p.omega[j] : Eigen::Vector3d::Zero());
-        double iEff = p.mode[i] == MotionMode::Free ? p.inertia[i].minCoeff() : 1e300;
-        if (j >= 0 && p.mode[j] == MotionMode::Free) iEff = std::min(iEff, p.inertia[j].minCoeff());
-        const Eigen::Vector3d M = HertzMindlin::rollingTorque
-        (
-            prm.rollingFriction, rEff, f.normalForce, wRel, 0.5*iEff, dt
-        );
-        p.torque[i] += M;
-        if (j >= 0) p.torque[j] -= M;
+        lJ = radiusCache_[j] - 0.5*overlap;
+        uRel += p.velocity[j];
+        spin += lJ*p.omega[j];
+        rEff = effectiveRadius(rEff, radiusCache_[j]);
+        mEff = effectiveMass(mEff, massForContact(p, j));
     }
+    if (!(mEff > 0.0)) return;   // two bodies of infinite mass
+    uRel -= spin.cross(n);
+
+    ContactRecord& rec = history_[key];
+    if (!live(rec) || !rec.touching) rec.xi.setZero();
+    rec.touching = true;
+    rec.stamp = evaluation_;
+    rec.normal = n;
+
+    // (the kernel, not HertzMindlin::force: inlined here, its one use in
+    // this file)
+    const ContactForce f = hertzMindlinForce
+    (
+        prm, n, overlap, uRel, rEff, mEff, dt, rec.xi
+    );
+
+    // Torques r x F with r along n: only the tangential force turns
+    const Eigen::Vector3d nxFt = n.cross(f.tangentialForce);
+    p.force[i] -= f.force;
+    p.torque[i] -= lI*nxFt;
+    if (j >= 0)
+    {
+        p.force[j] += f.force;
+        p.torque[j] -= lJ*nxFt;
+    }
+    if (prm.rollingFriction > 0.0) applyRolling(prm, i, j, rEff, f.normalForce, dt);
 }
 
 
@@ -280,11 +387,8 @@ void DemSolver::detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& r
     const Superquadric& si = system_.particleShape(i);
     const Superquadric& sj = system_.particleShape(j);
     t.narrow = false;
-    if (si.isSphere() && sj.isSphere())
-    {
-        t.geometry = sphereSphere(p.position[i], si.a(), p.position[j], sj.a());
-        return;
-    }
+    // Sphere pairs: sphereSphereContact in the serial pass
+    if (si.isSphere() && sj.isSphere()) return;
     // Exact cylinder pairs skip the box test: last step's separating axis
     // (one closed-form evaluation) rejects a separated pair faster
     const bool exactPair = narrow_.exactCylinders && si.isCylinder() && sj.isCylinder();
@@ -311,7 +415,8 @@ void DemSolver::detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& r
     const ContactRecord* found =
         t.slot < history_.capacity() ? &history_.record(t.slot) : nullptr;
     const Eigen::Vector3d* warm = (found && live(*found)) ? &found->normal : nullptr;
-    const BodyPose A(si, p.position[i], rot[i]), B(sj, p.position[j], rot[j]);
+    const BodyPose& A = poses_[i];
+    const BodyPose& B = poses_[j];
     // (cylinder pairs straight to their path: bodyBody's frame is the
     // generic iteration's)
     t.geometry = exactPair
@@ -321,14 +426,33 @@ void DemSolver::detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& r
 }
 
 
-void DemSolver::detectWall(ContactTask& t, const std::vector<Eigen::Matrix3d>& rot) const
+void DemSolver::detectWall(ContactTask& t) const
 {
-    const ParticleState& p = system_.particles();
-    const Superquadric& si = system_.particleShape(t.i);
-    const PlaneWall& w = system_.walls()[t.j];
-    t.geometry = si.isSphere()
-      ? spherePlane(p.position[t.i], si.a(), w)
-      : bodyPlane(BodyPose(si, p.position[t.i], rot[t.i]), w, narrow_);
+    // Spheres: sphereWallContact in the serial pass
+    if (system_.particleShape(t.i).isSphere()) return;
+    t.geometry = bodyPlane(poses_[t.i], system_.walls()[t.j], narrow_);
+}
+
+
+void DemSolver::buildWallList()
+{
+    // A particle is within skin/2 of xBuild_ until the next build, and the
+    // signed distance changes by at most as much: a wall further than
+    // r + skin/2 cannot be a candidate before then (r + skin: margin for
+    // round-off)
+    const std::vector<PlaneWall>& walls = system_.walls();
+    wallList_.clear();
+    for (std::size_t i = 0; i < xBuild_.size(); ++i)
+    {
+        for (std::size_t w = 0; w < walls.size(); ++w)
+        {
+            if (walls[w].signedDistance(xBuild_[i]) < rCache_[i] + skin_)
+            {
+                wallList_.emplace_back(static_cast<int>(i), static_cast<int>(w));
+            }
+        }
+    }
+    wallsBuilt_ = walls.size();
 }
 
 
@@ -354,6 +478,7 @@ void DemSolver::computeForces(double dt)
     const bool rotationsCurrent = rotationsCurrent_ && rot_.size() == (anyNonSphere ? n : 0);
     rotationsCurrent_ = false;
     rot_.resize(anyNonSphere ? n : 0);
+    rotOrientation_.resize(rot_.size());
     // Radii per shape: the volume-equivalent one costs a cbrt and more
     shapeRadius_.resize(system_.nShapes());
     shapeContactRadius_.resize(system_.nShapes());
@@ -368,17 +493,33 @@ void DemSolver::computeForces(double dt)
         const std::size_t i = static_cast<std::size_t>(k);
         p.force[i].setZero();
         p.torque[i].setZero();
-        if (anyNonSphere && !rotationsCurrent) rot_[i] = system_.rotation(i);
+        if (anyNonSphere && !rotationsCurrent)
+        {
+            rot_[i] = system_.rotation(i);
+            rotOrientation_[i] = p.orientation[i];
+        }
         rCache_[i] = shapeRadius_[p.shape[i]];
         radiusCache_[i] = shapeContactRadius_[p.shape[i]];
     }
     double rMax = 0.0;
     for (std::size_t i = 0; i < n; ++i) rMax = std::max(rMax, rCache_[i]);
-
-    // A single particle has no pairs: no neighbour search at all
-    if (n > 1)
+    // Poses for the narrow phase: made once here, not twice per pair
+    poses_.clear();
+    if (anyNonSphere)
     {
-        bool rebuild = xBuild_.size() != n || !(skin_ > 0.0);
+        poses_.reserve(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            poses_.emplace_back(system_.particleShape(i), p.position[i], rot_[i]);
+        }
+    }
+
+    // Verlet lists of particle pairs and particle-wall candidates (a
+    // single particle has no pairs: no neighbour search at all)
+    const std::vector<PlaneWall>& walls = system_.walls();
+    {
+        bool rebuild =
+            xBuild_.size() != n || !(skin_ > 0.0) || wallsBuilt_ != walls.size();
         for (std::size_t i = 0; i < n && !rebuild; ++i)
         {
             rebuild =
@@ -388,39 +529,49 @@ void DemSolver::computeForces(double dt)
         {
             skin_ = 0.1*rMax;
             xBuild_.assign(p.position.begin(), p.position.end());
-            neighbours_.build(xBuild_, rCache_, skin_);
+            if (n > 1) neighbours_.build(xBuild_, rCache_, skin_);
+            buildWallList();
         }
     }
     broad_.beginStep();
+
+    // Spheres (closed-form geometry and the law in one pass, no task)
+    const bool allSpheres = !anyNonSphere;
+    auto isSphere = [&](std::size_t i)
+    {
+        return allSpheres || system_.particleShape(i).isSphere();
+    };
 
     // ---- the serial part of a pair task: OBB cache, history, law, sums
     auto finishPair = [&](const ContactTask& t)
     {
         const std::size_t i = t.i, j = t.j;
+        if (isSphere(i) && isSphere(j))
+        {
+            sphereSphereContact(i, j, dt);
+            return;
+        }
         const ContactGeometry& g = t.geometry;
         const Superquadric& si = system_.particleShape(i);
         const Superquadric& sj = system_.particleShape(j);
         ++stats_.candidatePairs;
-        if (!(si.isSphere() && sj.isSphere()))
+        broad_.remember(t.key, t.hint, t.axis);
+        if (!t.narrow)
         {
-            broad_.remember(t.key, t.hint, t.axis);
-            if (!t.narrow)
-            {
-                ++stats_.obbRejected;
-                return;
-            }
-            if (!g.converged) ++stats_.notConverged;
-            if (!g.touching)
-            {
-                // Remember the normal for the warm start, no spring
-                ContactRecord& rec = history_.at(t.slot, t.key);
-                rec.normal = g.normal;
-                rec.xi.setZero();
-                rec.touching = false;
-                rec.stamp = evaluation_;
-            }
+            ++stats_.obbRejected;
+            return;
         }
-        if (!g.touching) return;
+        if (!g.converged) ++stats_.notConverged;
+        if (!g.touching)
+        {
+            // Remember the normal for the warm start, no spring
+            ContactRecord& rec = history_.at(t.slot, t.key);
+            rec.normal = g.normal;
+            rec.xi.setZero();
+            rec.touching = false;
+            rec.stamp = evaluation_;
+            return;
+        }
         ++stats_.particleContacts;
         stats_.maxRelativeOverlap = std::max
         (
@@ -431,6 +582,11 @@ void DemSolver::computeForces(double dt)
     };
     auto finishWall = [&](const ContactTask& t)
     {
+        if (isSphere(t.i))
+        {
+            sphereWallContact(t.i, t.j, dt);
+            return;
+        }
         const ContactGeometry& g = t.geometry;
         if (!g.touching) return;
         ++stats_.wallContacts;
@@ -458,25 +614,42 @@ void DemSolver::computeForces(double dt)
     // (serial, cheap), detection (parallel), then the serial part in the
     // serial order.
     const bool fused = nThreads <= 1;
-    const std::vector<PlaneWall>& walls = system_.walls();
     pairTasks_.clear();
     wallTasks_.clear();
     // A candidate: detected and finished at once, or queued for detection
-    auto take = [&](ContactTask t, bool wall)
+    // (spheres too, so that the law runs in the same order)
+    auto takePair = [&](std::size_t i, std::size_t j)
     {
         if (!fused)
         {
-            (wall ? wallTasks_ : pairTasks_).push_back(t);
+            pairTasks_.push_back(makeTask(i, j, pairKey(i, j)));
         }
-        else if (wall)
+        else if (isSphere(i) && isSphere(j))
         {
-            detectWall(t, rot_);
-            finishWall(t);
+            sphereSphereContact(i, j, dt);
         }
         else
         {
+            ContactTask t = makeTask(i, j, pairKey(i, j));
             detectPair(t, rot_);
             finishPair(t);
+        }
+    };
+    auto takeWall = [&](std::size_t i, std::size_t w)
+    {
+        if (!fused)
+        {
+            wallTasks_.push_back(makeTask(i, w, wallKey(i, w)));
+        }
+        else if (isSphere(i))
+        {
+            sphereWallContact(i, w, dt);
+        }
+        else
+        {
+            ContactTask t = makeTask(i, w, wallKey(i, w));
+            detectWall(t);
+            finishWall(t);
         }
     };
 
@@ -487,16 +660,14 @@ void DemSolver::computeForces(double dt)
         if (p.mode[i] != MotionMode::Free && p.mode[j] != MotionMode::Free) continue;
         const double rij = rCache_[i] + rCache_[j];
         if ((p.position[j] - p.position[i]).squaredNorm() > rij*rij) continue;
-        take(makeTask(i, j, pairKey(i, j)), false);
+        takePair(i, j);
     }
-    for (std::size_t i = 0; i < n; ++i)
+    for (const NeighbourSearch::Pair& pw : wallList_)
     {
+        const std::size_t i = pw.first, w = pw.second;
         if (p.mode[i] != MotionMode::Free) continue;
-        for (std::size_t w = 0; w < walls.size(); ++w)
-        {
-            if (walls[w].signedDistance(p.position[i]) >= rCache_[i]) continue;
-            take(makeTask(i, w, wallKey(i, w)), true);
-        }
+        if (walls[w].signedDistance(p.position[i]) >= rCache_[i]) continue;
+        takeWall(i, w);
     }
 
     if (!fused)
@@ -515,7 +686,7 @@ void DemSolver::computeForces(double dt)
 #ifdef _OPENMP
             #pragma omp for schedule(dynamic, 32)
 #endif
-            for (long k = 0; k < nWalls; ++k) detectWall(wallTasks_[k], rot_);
+            for (long k = 0; k < nWalls; ++k) detectWall(wallTasks_[k]);
         }
 
         // ---- history, law and force sums (serial, in the serial order)
@@ -560,10 +731,16 @@ void DemSolver::advance(double dt, int nSubSteps)
             for (long k = 0; k < nl; ++k)
             {
                 const std::size_t i = static_cast<std::size_t>(k);
+                // (the last step's rotation, unless the orientation was
+                // changed from outside since)
                 Eigen::Matrix3d& R = rot_[i];
-                R = system_.rotation(i);
+                if (!(rotOrientation_[i].coeffs() == p.orientation[i].coeffs()))
+                {
+                    R = system_.rotation(i);
+                }
                 Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt, R);
                 Integrator::drift(p, i, dt, R);
+                rotOrientation_[i] = p.orientation[i];
             }
             rotationsCurrent_ = true;
         }
@@ -572,6 +749,12 @@ void DemSolver::advance(double dt, int nSubSteps)
             for (long k = 0; k < nl; ++k)
             {
                 const std::size_t i = static_cast<std::size_t>(k);
+                if (Integrator::freeIsotropic(p, i))
+                {
+                    Integrator::kickIsotropic(p, i, totalForce(i), totalTorque(i), 0.5*dt);
+                    Integrator::driftIsotropic(p, i, dt);
+                    continue;
+                }
                 Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt);
                 Integrator::drift(p, i, dt);
             }
@@ -587,6 +770,10 @@ void DemSolver::advance(double dt, int nSubSteps)
             {
                 Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt, rot_[i]);
             }
+            else if (Integrator::freeIsotropic(p, i))
+            {
+                Integrator::kickIsotropic(p, i, totalForce(i), totalTorque(i), 0.5*dt);
+            }
             else
             {
                 Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt);
@@ -594,16 +781,6 @@ void DemSolver::advance(double dt, int nSubSteps)
         }
         time_ += dt;
     }
-}
-
-
-std::size_t DemSolver::ContactTable::slot(std::uint64_t key) const
-{
-    // Eight home slots per first particle: the records of particle i lie
-    // together and the force loop (pairs in increasing i) walks through
-    // memory in order instead of missing the cache on every contact
-    const std::uint64_t mask = (std::uint64_t(1) << bits_) - 1;
-    return static_cast<std::size_t>((((key >> 32) << 3) + (key & 7)) & mask);
 }
 
 
@@ -624,7 +801,7 @@ void DemSolver::ContactTable::rehash(int bits)
 }
 
 
-DemSolver::ContactRecord& DemSolver::ContactTable::operator[](std::uint64_t key)
+DemSolver::ContactRecord& DemSolver::ContactTable::probe(std::uint64_t key)
 {
     if (4*(count_ + 1) > keys_.size()) rehash(std::max(10, bits_ + 1));
     const std::size_t mask = keys_.size() - 1;
@@ -682,18 +859,34 @@ const DemSolver::ContactRecord* DemSolver::ContactTable::find(std::uint64_t key)
 }
 
 
+void DemSolver::ContactTable::erase(std::size_t s)
+{
+    // Backward-shift deletion: later records of the probe run whose home
+    // slot is not in (s, k] move into the hole, so every record stays
+    // reachable from its home slot without tombstones
+    const std::size_t mask = keys_.size() - 1;
+    for (std::size_t k = (s + 1) & mask; keys_[k] != emptyKey(); k = (k + 1) & mask)
+    {
+        const std::size_t home = slot(keys_[k]);
+        const bool stays = (s <= k) ? (s < home && home <= k) : (s < home || home <= k);
+        if (stays) continue;
+        keys_[s] = keys_[k];
+        recs_[s] = recs_[k];
+        s = k;
+    }
+    keys_[s] = emptyKey();
+    --count_;
+}
+
+
 void DemSolver::ContactTable::purge(std::uint64_t stamp)
 {
-    std::vector<std::uint64_t> keys;
-    std::vector<ContactRecord> recs;
-    keys.swap(keys_);
-    recs.swap(recs_);
-    keys_.assign(keys.size(), emptyKey());
-    recs_.resize(keys.size());
-    count_ = 0;
-    for (std::size_t k = 0; k < keys.size(); ++k)
+    // In place (no allocation, no clearing of the table): a record moved
+    // into slot s by erase(s) is examined again; those moved into earlier
+    // slots (a run wrapping round the end) were examined already
+    for (std::size_t s = 0; s < keys_.size(); ++s)
     {
-        if (keys[k] != emptyKey() && recs[k].stamp == stamp) (*this)[keys[k]] = recs[k];
+        while (keys_[s] != emptyKey() && recs_[s].stamp != stamp) erase(s);
     }
 }
 

@@ -9,7 +9,9 @@ Description
     Contact forces: linked-cell candidates (bounding spheres) -> oriented
     box separating-axis test (cached axis) -> narrow phase (point, normal,
     overlap; warm-started from the pair history) -> Hertz-Mindlin law.
-    Walls are infinite planes. Total load on particle i:
+    Sphere pairs and sphere-wall contacts take one pass instead (closed
+    form and law, no box test, no contact point). Walls are infinite
+    planes; their candidates are listed with the Verlet list. Total load on particle i:
         F = F_contact + F_external + (m - rho_f V) g      (eq. 2.9)
         T = T_contact + T_external                      (world frame)
     External loads (fluid force and torque about the centre, world frame)
@@ -239,7 +241,7 @@ private:
 
     //- Contact records by key: open addressing with linear probing in
     //  flat arrays (no node allocation, few cache misses); records leave
-    //  only through purge(), which rebuilds the table
+    //  only through purge(), which removes them in place
     class ContactTable
     {
     public:
@@ -247,8 +249,17 @@ private:
         ContactTable() : bits_(0), count_(0) {}
 
         //- The record of key, inserted zero-initialised if absent (the
-        //  reference is valid until the next insertion)
-        ContactRecord& operator[](std::uint64_t key);
+        //  reference is valid until the next insertion). Inline when the
+        //  key sits in its home slot, as most contacts do
+        ContactRecord& operator[](std::uint64_t key)
+        {
+            if (!keys_.empty())
+            {
+                const std::size_t s = slot(key);
+                if (keys_[s] == key) return recs_[s];
+            }
+            return probe(key);
+        }
 
         //- The record of key, or nullptr
         ContactRecord* find(std::uint64_t key);
@@ -281,8 +292,23 @@ private:
     private:
 
         static std::uint64_t emptyKey() { return ~static_cast<std::uint64_t>(0); }
-        std::size_t slot(std::uint64_t key) const;
+
+        //- Home slot of key. Eight per first particle: the records of
+        //  particle i lie together and the force loop (pairs in increasing
+        //  i) walks through memory in order instead of missing the cache on
+        //  every contact
+        std::size_t slot(std::uint64_t key) const
+        {
+            const std::uint64_t mask = (std::uint64_t(1) << bits_) - 1;
+            return static_cast<std::size_t>((((key >> 32) << 3) + (key & 7)) & mask);
+        }
+
+        //- operator[] past the home slot (rehashes first when the table
+        //  would be more than a quarter full)
+        ContactRecord& probe(std::uint64_t key);
         void rehash(int bits);
+        //- Remove the record in slot s
+        void erase(std::size_t s);
 
         int bits_;
         std::size_t count_;
@@ -326,11 +352,45 @@ private:
     void detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& rot) const;
 
     //- Detection of one wall task (thread-safe)
-    void detectWall(ContactTask& t, const std::vector<Eigen::Matrix3d>& rot) const;
+    void detectWall(ContactTask& t) const;
 
     //- Apply the law for the detected contact of task t (a particle pair,
     //  or with wall t.j)
     void applyContact(const ContactTask& t, bool wallContact, double dt);
+
+    //- Rolling resistance of a contact with j (j < 0: a wall)
+    void applyRolling
+    (
+        const HertzMindlinParameters& prm,
+        std::size_t i,
+        long j,
+        double rEff,
+        double normalForce,
+        double dt
+    );
+
+    //- Sphere pair candidate i < j: closed-form detection and the law in
+    //  one pass (no task, no contact point; the result of detectPair and
+    //  applyContact to round-off)
+    void sphereSphereContact(std::size_t i, std::size_t j, double dt);
+
+    //- Sphere i against wall w, likewise
+    void sphereWallContact(std::size_t i, std::size_t w, double dt);
+
+    //- The law for a touching sphere contact (j < 0: with a wall of
+    //  material matJ) along the normal n from i to j; the contact point
+    //  lies on the centre line midway between the surfaces, so every lever
+    //  arm is parallel to n
+    void sphereLaw
+    (
+        std::size_t i,
+        long j,
+        int matJ,
+        std::uint64_t key,
+        const Eigen::Vector3d& n,
+        double overlap,
+        double dt
+    );
 
     OrientedBox box(std::size_t i) const;
 
@@ -363,6 +423,14 @@ private:
     std::vector<Eigen::Vector3d> xBuild_;
     double skin_;
 
+    //- Particle-wall candidates of the last build (particle, wall) in
+    //  increasing order, and the number of walls then
+    std::vector<NeighbourSearch::Pair> wallList_;
+    std::size_t wallsBuilt_;
+
+    //- Rebuild wallList_ at xBuild_
+    void buildWallList();
+
     //- Law parameters per material pair (n x n), refreshed every
     //  computeForces() (materials may be edited between calls)
     std::vector<HertzMindlinParameters> lawCache_;
@@ -380,6 +448,12 @@ private:
 
     //- Rotation matrices of the current evaluation
     std::vector<Eigen::Matrix3d> rot_;
+    //- The orientation each rotation of rot_ was made from (advance()
+    //  makes it again only where the orientation has been changed since)
+    QuaternionList rotOrientation_;
+    //- Poses (shape, centre, rotation) of the current evaluation for the
+    //  narrow phase (none for all-sphere systems)
+    std::vector<BodyPose> poses_;
     //- True when rot_ already holds the rotations of the current
     //  orientations (advance() fills it in the drift; computeForces resets)
     bool rotationsCurrent_;
