@@ -168,6 +168,10 @@ def finished(name, case, runs=RUNS):
         stored.setdefault("initial", "uniform")  # runs before the Stokes start
         stored.setdefault("precursor", None)     # runs before grid sequencing
         stored.setdefault("extrapolation", 0)    # and before the extrapolation
+        # the first runs stopped from Python (`monitor`) on the range
+        # criterion the solver's steadyState entry took over
+        if stored.pop("monitor", None) is not None:
+            stored.setdefault("steady_stop", True)
         # SIMPLE-C runs before the stop estimated the change still to come
         # stopped too early and are run again; time-marching ones are kept
         # (the default tutorial: C_D the same to 1e-4 with either stop)
