@@ -36,11 +36,14 @@ inline double massForContact(const ParticleState& p, std::size_t i)
 
 DemSolver::DemSolver()
 :
-    evaluation_(0),
+    // (from 1: the first evaluation is 2, so a fresh record, stamp 0, is
+    // never live)
+    evaluation_(1),
     system_(),
     gravity_(Eigen::Vector3d::Zero()),
     fluidDensity_(0.0),
     limitAttraction_(false),
+    historyAligned_(false),
     stats_(),
     forcesValid_(false),
     time_(0.0),
@@ -49,7 +52,9 @@ DemSolver::DemSolver()
     lawCacheMaterials_(0),
     threads_(0),
     rotationsCurrent_(false)
-{}
+{
+    effective_ = EffectivePair();
+}
 
 
 int DemSolver::threads() const
@@ -183,7 +188,13 @@ OrientedBox DemSolver::box(std::size_t i) const
 }
 
 
-void DemSolver::applyContact(const ContactTask& t, bool wallContact, double dt)
+void DemSolver::applyContact
+(
+    const ContactTask& t,
+    bool wallContact,
+    ContactRecord& rec,
+    double dt
+)
 {
     ParticleState& p = system_.particles();
     const std::size_t i = t.i;
@@ -210,7 +221,6 @@ void DemSolver::applyContact(const ContactTask& t, bool wallContact, double dt)
     }
     if (!(mEff > 0.0)) return;   // two bodies of infinite mass
 
-    ContactRecord& rec = history_.at(t.slot, t.key);
     if (!live(rec) || !rec.touching) rec.xi.setZero();
     rec.touching = true;
     rec.stamp = evaluation_;
@@ -257,96 +267,119 @@ void DemSolver::applyRolling
 }
 
 
-void DemSolver::sphereSphereContact(std::size_t i, std::size_t j, double dt)
+void DemSolver::sphereSphereContact
+(
+    std::size_t i,
+    std::size_t j,
+    const Eigen::Vector3d& d,
+    double distSqr,
+    ContactRecord& rec,
+    double dt
+)
 {
     const ParticleState& p = system_.particles();
     ++stats_.candidatePairs;
     const double rI = radiusCache_[i], rJ = radiusCache_[j];
-    const Eigen::Vector3d d = p.position[j] - p.position[i];
-    const double dist = d.norm();
+    const double dist = std::sqrt(distSqr);
     const double overlap = rI + rJ - dist;
     if (!(overlap > 0.0)) return;
     ++stats_.particleContacts;
     stats_.maxRelativeOverlap =
         std::max(stats_.maxRelativeOverlap, overlap/std::min(rI, rJ));
+
+    SphereContact c;
+    c.i = i;
+    c.j = static_cast<long>(j);
+    c.prm = &lawParameters(p.material[i], p.material[j]);
+    // R* and m* of the last pair again when its radii and masses repeat
+    // (a bed of equal spheres computes them once)
+    const double mI = massCache_[i], mJ = massCache_[j];
+    if (!(rI == effective_.rI && rJ == effective_.rJ && mI == effective_.mI && mJ == effective_.mJ))
+    {
+        effective_.rI = rI;
+        effective_.rJ = rJ;
+        effective_.mI = mI;
+        effective_.mJ = mJ;
+        effective_.rEff = effectiveRadius(rI, rJ);
+        effective_.mEff = effectiveMass(mI, mJ);
+    }
+    c.rEff = effective_.rEff;
+    c.mEff = effective_.mEff;
+    if (!(c.mEff > 0.0)) return;   // two bodies of infinite mass
+
     // The contact point lies midway between the surfaces on the centre line
     // (coincident centres: along z, as sphereSphere)
-    const Eigen::Vector3d n = dist > 0.0 ? Eigen::Vector3d(d/dist) : Eigen::Vector3d::UnitZ();
-    sphereLaw(i, static_cast<long>(j), p.material[j], pairKey(i, j), n, overlap, dt);
+    c.n = dist > 0.0 ? Eigen::Vector3d(d/dist) : Eigen::Vector3d::UnitZ();
+    c.overlap = overlap;
+    // Lever arms from the centres to the contact point (i: +lI n, j: -lJ n)
+    c.lI = rI - 0.5*overlap;
+    c.lJ = rJ - 0.5*overlap;
+    // Velocity of j minus that of i at the contact point
+    c.uRel = -p.velocity[i] + p.velocity[j] - (c.lI*p.omega[i] + c.lJ*p.omega[j]).cross(c.n);
+    sphereLaw(c, rec, dt);
 }
 
 
-void DemSolver::sphereWallContact(std::size_t i, std::size_t w, double dt)
-{
-    const ParticleState& p = system_.particles();
-    const PlaneWall& wall = system_.walls()[w];
-    const double overlap = radiusCache_[i] - wall.signedDistance(p.position[i]);
-    if (!(overlap > 0.0)) return;
-    ++stats_.wallContacts;
-    stats_.maxRelativeOverlap =
-        std::max(stats_.maxRelativeOverlap, overlap/radiusCache_[i]);
-    sphereLaw(i, -1, wall.material, wallKey(i, w), -wall.normal, overlap, dt);
-}
-
-
-void DemSolver::sphereLaw
+void DemSolver::sphereWallContact
 (
     std::size_t i,
-    long j,
-    int matJ,
-    std::uint64_t key,
-    const Eigen::Vector3d& n,
-    double overlap,
+    std::size_t w,
+    ContactRecord& rec,
     double dt
 )
 {
+    const ParticleState& p = system_.particles();
+    const PlaneWall& wall = system_.walls()[w];
+    const double rI = radiusCache_[i];
+    const double overlap = rI - wall.signedDistance(p.position[i]);
+    if (!(overlap > 0.0)) return;
+    ++stats_.wallContacts;
+    stats_.maxRelativeOverlap = std::max(stats_.maxRelativeOverlap, overlap/rI);
+
+    SphereContact c;
+    c.i = i;
+    c.j = -1;
+    c.prm = &lawParameters(p.material[i], wall.material);
+    c.rEff = rI;
+    c.mEff = massCache_[i];
+    if (!(c.mEff > 0.0)) return;
+    c.n = -wall.normal;
+    c.overlap = overlap;
+    c.lI = rI - 0.5*overlap;
+    c.lJ = 0.0;
+    c.uRel = -p.velocity[i] - (c.lI*p.omega[i]).cross(c.n);
+    sphereLaw(c, rec, dt);
+}
+
+
+void DemSolver::sphereLaw(const SphereContact& c, ContactRecord& rec, double dt)
+{
     ParticleState& p = system_.particles();
-    const int matI = p.material[i];
-    const HertzMindlinParameters& prm = lawCache_[matI*lawCacheMaterials_ + matJ];
-    if (std::isnan(prm.youngsModulus)) system_.materials().pair(matI, matJ);  // throws
-
-    // Lever arms from the centres to the contact point (i: +lI n, j: -lJ n)
-    const double lI = radiusCache_[i] - 0.5*overlap;
-    double rEff = radiusCache_[i];
-    double mEff = massForContact(p, i);
-    // Velocity of j minus that of i at the contact point
-    Eigen::Vector3d uRel = -p.velocity[i];
-    Eigen::Vector3d spin = lI*p.omega[i];
-    double lJ = 0.0;
-    if (j >= 0)
-    {
-        lJ = radiusCache_[j] - 0.5*overlap;
-        uRel += p.velocity[j];
-        spin += lJ*p.omega[j];
-        rEff = effectiveRadius(rEff, radiusCache_[j]);
-        mEff = effectiveMass(mEff, massForContact(p, j));
-    }
-    if (!(mEff > 0.0)) return;   // two bodies of infinite mass
-    uRel -= spin.cross(n);
-
-    ContactRecord& rec = history_[key];
     if (!live(rec) || !rec.touching) rec.xi.setZero();
     rec.touching = true;
     rec.stamp = evaluation_;
-    rec.normal = n;
+    rec.normal = c.n;
 
     // (the kernel, not HertzMindlin::force: inlined here, its one use in
     // this file)
     const ContactForce f = hertzMindlinForce
     (
-        prm, n, overlap, uRel, rEff, mEff, dt, rec.xi
+        *c.prm, c.n, c.overlap, c.uRel, c.rEff, c.mEff, dt, rec.xi
     );
 
     // Torques r x F with r along n: only the tangential force turns
-    const Eigen::Vector3d nxFt = n.cross(f.tangentialForce);
-    p.force[i] -= f.force;
-    p.torque[i] -= lI*nxFt;
-    if (j >= 0)
+    const Eigen::Vector3d nxFt = c.n.cross(f.tangentialForce);
+    p.force[c.i] -= f.force;
+    p.torque[c.i] -= c.lI*nxFt;
+    if (c.j >= 0)
     {
-        p.force[j] += f.force;
-        p.torque[j] -= lJ*nxFt;
+        p.force[c.j] += f.force;
+        p.torque[c.j] -= c.lJ*nxFt;
     }
-    if (prm.rollingFriction > 0.0) applyRolling(prm, i, j, rEff, f.normalForce, dt);
+    if (c.prm->rollingFriction > 0.0)
+    {
+        applyRolling(*c.prm, c.i, c.j, c.rEff, f.normalForce, dt);
+    }
 }
 
 
@@ -411,10 +444,8 @@ void DemSolver::detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& r
         if (t.axis >= 0) return;
     }
     // The history is only read here; it changes in the serial pass
-    t.slot = history_.findSlot(t.key);
-    const ContactRecord* found =
-        t.slot < history_.capacity() ? &history_.record(t.slot) : nullptr;
-    const Eigen::Vector3d* warm = (found && live(*found)) ? &found->normal : nullptr;
+    const ContactRecord& found = pairHistory_.recs[t.index];
+    const Eigen::Vector3d* warm = live(found) ? &found.normal : nullptr;
     const BodyPose& A = poses_[i];
     const BodyPose& B = poses_[j];
     // (cylinder pairs straight to their path: bodyBody's frame is the
@@ -470,10 +501,20 @@ void DemSolver::computeForces(double dt)
     // for all-sphere systems, which never read them), bounding radii
     rCache_.resize(n);
     radiusCache_.resize(n);
+    massCache_.resize(n);
+    // (the particles are scanned only when some shape is not a sphere)
     bool anyNonSphere = false;
-    for (std::size_t i = 0; i < n && !anyNonSphere; ++i)
+    for (std::size_t s = 0; s < system_.nShapes() && !anyNonSphere; ++s)
     {
-        anyNonSphere = !system_.particleShape(i).isSphere();
+        anyNonSphere = !system_.shape(static_cast<int>(s)).isSphere();
+    }
+    if (anyNonSphere)
+    {
+        anyNonSphere = false;
+        for (std::size_t i = 0; i < n && !anyNonSphere; ++i)
+        {
+            anyNonSphere = !system_.particleShape(i).isSphere();
+        }
     }
     const bool rotationsCurrent = rotationsCurrent_ && rot_.size() == (anyNonSphere ? n : 0);
     rotationsCurrent_ = false;
@@ -488,6 +529,7 @@ void DemSolver::computeForces(double dt)
         shapeContactRadius_[s] = contactRadius(system_.shape(static_cast<int>(s)));
     }
     const long nl = static_cast<long>(n);
+    double rMax = 0.0;
     for (long k = 0; k < nl; ++k)
     {
         const std::size_t i = static_cast<std::size_t>(k);
@@ -500,9 +542,9 @@ void DemSolver::computeForces(double dt)
         }
         rCache_[i] = shapeRadius_[p.shape[i]];
         radiusCache_[i] = shapeContactRadius_[p.shape[i]];
+        massCache_[i] = massForContact(p, i);
+        rMax = std::max(rMax, rCache_[i]);
     }
-    double rMax = 0.0;
-    for (std::size_t i = 0; i < n; ++i) rMax = std::max(rMax, rCache_[i]);
     // Poses for the narrow phase: made once here, not twice per pair
     poses_.clear();
     if (anyNonSphere)
@@ -519,7 +561,8 @@ void DemSolver::computeForces(double dt)
     const std::vector<PlaneWall>& walls = system_.walls();
     {
         bool rebuild =
-            xBuild_.size() != n || !(skin_ > 0.0) || wallsBuilt_ != walls.size();
+            xBuild_.size() != n || !(skin_ > 0.0) || wallsBuilt_ != walls.size()
+         || !historyAligned_;
         for (std::size_t i = 0; i < n && !rebuild; ++i)
         {
             rebuild =
@@ -531,6 +574,7 @@ void DemSolver::computeForces(double dt)
             xBuild_.assign(p.position.begin(), p.position.end());
             if (n > 1) neighbours_.build(xBuild_, rCache_, skin_);
             buildWallList();
+            alignHistory();
         }
     }
     broad_.beginStep();
@@ -546,9 +590,12 @@ void DemSolver::computeForces(double dt)
     auto finishPair = [&](const ContactTask& t)
     {
         const std::size_t i = t.i, j = t.j;
+        ContactRecord& rec = pairHistory_.recs[t.index];
         if (isSphere(i) && isSphere(j))
         {
-            sphereSphereContact(i, j, dt);
+            // (d and its square as the candidate loop makes them)
+            const Eigen::Vector3d d = p.position[j] - p.position[i];
+            sphereSphereContact(i, j, d, d.squaredNorm(), rec, dt);
             return;
         }
         const ContactGeometry& g = t.geometry;
@@ -565,7 +612,6 @@ void DemSolver::computeForces(double dt)
         if (!g.touching)
         {
             // Remember the normal for the warm start, no spring
-            ContactRecord& rec = history_.at(t.slot, t.key);
             rec.normal = g.normal;
             rec.xi.setZero();
             rec.touching = false;
@@ -578,13 +624,14 @@ void DemSolver::computeForces(double dt)
             stats_.maxRelativeOverlap,
             g.overlap/std::min(minHalfLength(si), minHalfLength(sj))
         );
-        applyContact(t, false, dt);
+        applyContact(t, false, rec, dt);
     };
     auto finishWall = [&](const ContactTask& t)
     {
+        ContactRecord& rec = wallHistory_.recs[t.index];
         if (isSphere(t.i))
         {
-            sphereWallContact(t.i, t.j, dt);
+            sphereWallContact(t.i, t.j, rec, dt);
             return;
         }
         const ContactGeometry& g = t.geometry;
@@ -594,15 +641,15 @@ void DemSolver::computeForces(double dt)
         (
             stats_.maxRelativeOverlap, g.overlap/minHalfLength(system_.particleShape(t.i))
         );
-        applyContact(t, true, dt);
+        applyContact(t, true, rec, dt);
     };
-    auto makeTask = [](std::size_t i, std::size_t j, std::uint64_t key)
+    auto makeTask = [](std::size_t k, std::size_t i, std::size_t j, std::uint64_t key)
     {
         ContactTask t;
         t.i = i;
         t.j = j;
         t.key = key;
-        t.slot = ~static_cast<std::size_t>(0);   // unknown
+        t.index = k;
         t.hint = -1;
         t.axis = -1;
         t.narrow = false;
@@ -618,56 +665,66 @@ void DemSolver::computeForces(double dt)
     wallTasks_.clear();
     // A candidate: detected and finished at once, or queued for detection
     // (spheres too, so that the law runs in the same order)
-    auto takePair = [&](std::size_t i, std::size_t j)
+    auto takePair = [&]
+    (
+        std::size_t k,
+        std::size_t i,
+        std::size_t j,
+        const Eigen::Vector3d& d,
+        double distSqr
+    )
     {
         if (!fused)
         {
-            pairTasks_.push_back(makeTask(i, j, pairKey(i, j)));
+            pairTasks_.push_back(makeTask(k, i, j, pairKey(i, j)));
         }
         else if (isSphere(i) && isSphere(j))
         {
-            sphereSphereContact(i, j, dt);
+            sphereSphereContact(i, j, d, distSqr, pairHistory_.recs[k], dt);
         }
         else
         {
-            ContactTask t = makeTask(i, j, pairKey(i, j));
+            ContactTask t = makeTask(k, i, j, pairKey(i, j));
             detectPair(t, rot_);
             finishPair(t);
         }
     };
-    auto takeWall = [&](std::size_t i, std::size_t w)
+    auto takeWall = [&](std::size_t k, std::size_t i, std::size_t w)
     {
         if (!fused)
         {
-            wallTasks_.push_back(makeTask(i, w, wallKey(i, w)));
+            wallTasks_.push_back(makeTask(k, i, w, wallKey(i, w)));
         }
         else if (isSphere(i))
         {
-            sphereWallContact(i, w, dt);
+            sphereWallContact(i, w, wallHistory_.recs[k], dt);
         }
         else
         {
-            ContactTask t = makeTask(i, w, wallKey(i, w));
+            ContactTask t = makeTask(k, i, w, wallKey(i, w));
             detectWall(t);
             finishWall(t);
         }
     };
 
     // ---- candidates: bounding spheres overlap
-    for (const NeighbourSearch::Pair& pr : neighbours_.pairs())
+    const std::vector<NeighbourSearch::Pair>& pairs = neighbours_.pairs();
+    for (std::size_t k = 0; k < pairs.size(); ++k)
     {
-        const std::size_t i = pr.first, j = pr.second;
+        const std::size_t i = pairs[k].first, j = pairs[k].second;
         if (p.mode[i] != MotionMode::Free && p.mode[j] != MotionMode::Free) continue;
         const double rij = rCache_[i] + rCache_[j];
-        if ((p.position[j] - p.position[i]).squaredNorm() > rij*rij) continue;
-        takePair(i, j);
+        const Eigen::Vector3d d = p.position[j] - p.position[i];
+        const double distSqr = d.squaredNorm();
+        if (distSqr > rij*rij) continue;
+        takePair(k, i, j, d, distSqr);
     }
-    for (const NeighbourSearch::Pair& pw : wallList_)
+    for (std::size_t k = 0; k < wallList_.size(); ++k)
     {
-        const std::size_t i = pw.first, w = pw.second;
+        const std::size_t i = wallList_[k].first, w = wallList_[k].second;
         if (p.mode[i] != MotionMode::Free) continue;
         if (walls[w].signedDistance(p.position[i]) >= rCache_[i]) continue;
-        takeWall(i, w);
+        takeWall(k, i, w);
     }
 
     if (!fused)
@@ -694,11 +751,6 @@ void DemSolver::computeForces(double dt)
         for (const ContactTask& t : wallTasks_) finishWall(t);
     }
 
-    // ---- forget pairs not seen in this evaluation
-    if (evaluation_ % 32 == 0)
-    {
-        history_.purge(evaluation_);
-    }
     forcesValid_ = true;
 }
 
@@ -718,6 +770,23 @@ void DemSolver::advance(double dt, int nSubSteps)
     ParticleState& p = system_.particles();
     const std::size_t n = p.size();
     const long nl = static_cast<long>(n);
+    // Gravity and buoyancy per particle, constant over the sub-steps, and
+    // the total loads as totalForce() and totalTorque() make them (the
+    // same bits, without a call and a shape lookup per particle and kick)
+    weight_.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const double V = system_.particleShape(i).volume();
+        weight_[i] = (p.mass[i] - fluidDensity_*V)*gravity_;
+    }
+    auto force = [&](std::size_t i) -> Eigen::Vector3d
+    {
+        return p.force[i] + p.externalForce[i] + weight_[i];
+    };
+    auto torque = [&](std::size_t i) -> Eigen::Vector3d
+    {
+        return p.torque[i] + p.externalTorque[i];
+    };
     for (int s = 0; s < nSubSteps; ++s)
     {
         if (!forcesValid_) computeForces(dt);
@@ -738,7 +807,7 @@ void DemSolver::advance(double dt, int nSubSteps)
                 {
                     R = system_.rotation(i);
                 }
-                Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt, R);
+                Integrator::kick(p, i, force(i), torque(i), 0.5*dt, R);
                 Integrator::drift(p, i, dt, R);
                 rotOrientation_[i] = p.orientation[i];
             }
@@ -751,11 +820,11 @@ void DemSolver::advance(double dt, int nSubSteps)
                 const std::size_t i = static_cast<std::size_t>(k);
                 if (Integrator::freeIsotropic(p, i))
                 {
-                    Integrator::kickIsotropic(p, i, totalForce(i), totalTorque(i), 0.5*dt);
+                    Integrator::kickIsotropic(p, i, force(i), torque(i), 0.5*dt);
                     Integrator::driftIsotropic(p, i, dt);
                     continue;
                 }
-                Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt);
+                Integrator::kick(p, i, force(i), torque(i), 0.5*dt);
                 Integrator::drift(p, i, dt);
             }
         }
@@ -768,15 +837,15 @@ void DemSolver::advance(double dt, int nSubSteps)
             const std::size_t i = static_cast<std::size_t>(k);
             if (haveRotations)
             {
-                Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt, rot_[i]);
+                Integrator::kick(p, i, force(i), torque(i), 0.5*dt, rot_[i]);
             }
             else if (Integrator::freeIsotropic(p, i))
             {
-                Integrator::kickIsotropic(p, i, totalForce(i), totalTorque(i), 0.5*dt);
+                Integrator::kickIsotropic(p, i, force(i), torque(i), 0.5*dt);
             }
             else
             {
-                Integrator::kick(p, i, totalForce(i), totalTorque(i), 0.5*dt);
+                Integrator::kick(p, i, force(i), torque(i), 0.5*dt);
             }
         }
         time_ += dt;
@@ -784,126 +853,60 @@ void DemSolver::advance(double dt, int nSubSteps)
 }
 
 
-void DemSolver::ContactTable::rehash(int bits)
+void DemSolver::HistoryList::remap(const std::vector<std::uint64_t>& newKeys)
 {
-    std::vector<std::uint64_t> keys;
-    std::vector<ContactRecord> recs;
-    keys.swap(keys_);
-    recs.swap(recs_);
-    bits_ = bits;
-    keys_.assign(std::size_t(1) << bits, emptyKey());
-    recs_.resize(std::size_t(1) << bits);
-    count_ = 0;
-    for (std::size_t k = 0; k < keys.size(); ++k)
+    // Both key lists ascending: one merge walk
+    std::vector<ContactRecord> newRecs(newKeys.size());
+    std::size_t old = 0;
+    for (std::size_t k = 0; k < newKeys.size(); ++k)
     {
-        if (keys[k] != emptyKey()) (*this)[keys[k]] = recs[k];
-    }
-}
-
-
-DemSolver::ContactRecord& DemSolver::ContactTable::probe(std::uint64_t key)
-{
-    if (4*(count_ + 1) > keys_.size()) rehash(std::max(10, bits_ + 1));
-    const std::size_t mask = keys_.size() - 1;
-    for (std::size_t s = slot(key);; s = (s + 1) & mask)
-    {
-        if (keys_[s] == key) return recs_[s];
-        if (keys_[s] == emptyKey())
+        while (old < keys.size() && keys[old] < newKeys[k]) ++old;
+        if (old < keys.size() && keys[old] == newKeys[k])
         {
-            keys_[s] = key;
-            ContactRecord& r = recs_[s];
+            newRecs[k] = recs[old];
+        }
+        else
+        {
+            ContactRecord& r = newRecs[k];
             r.xi.setZero();
             r.normal.setZero();
             r.touching = false;
             r.stamp = 0;
-            ++count_;
-            return r;
         }
     }
+    keys = newKeys;
+    recs.swap(newRecs);
 }
 
 
-DemSolver::ContactRecord* DemSolver::ContactTable::find(std::uint64_t key)
+void DemSolver::alignHistory()
 {
-    if (keys_.empty()) return nullptr;
-    const std::size_t mask = keys_.size() - 1;
-    for (std::size_t s = slot(key);; s = (s + 1) & mask)
+    // A record whose pair is not in the new list is dropped: the pair is
+    // not a candidate now, so the record would be dead after this
+    // evaluation anyway
+    std::vector<std::uint64_t> keys;
+    keys.reserve(neighbours_.pairs().size());
+    for (const NeighbourSearch::Pair& pr : neighbours_.pairs())
     {
-        if (keys_[s] == key) return &recs_[s];
-        if (keys_[s] == emptyKey()) return nullptr;
+        keys.push_back(pairKey(pr.first, pr.second));
     }
-}
-
-
-std::size_t DemSolver::ContactTable::findSlot(std::uint64_t key) const
-{
-    if (keys_.empty()) return 0;
-    const std::size_t mask = keys_.size() - 1;
-    for (std::size_t s = slot(key);; s = (s + 1) & mask)
+    pairHistory_.remap(keys);
+    keys.clear();
+    for (const NeighbourSearch::Pair& pw : wallList_)
     {
-        if (keys_[s] == key) return s;
-        if (keys_[s] == emptyKey()) return keys_.size();
+        keys.push_back(wallKey(pw.first, pw.second));
     }
-}
-
-
-const DemSolver::ContactRecord* DemSolver::ContactTable::find(std::uint64_t key) const
-{
-    if (keys_.empty()) return nullptr;
-    const std::size_t mask = keys_.size() - 1;
-    for (std::size_t s = slot(key);; s = (s + 1) & mask)
-    {
-        if (keys_[s] == key) return &recs_[s];
-        if (keys_[s] == emptyKey()) return nullptr;
-    }
-}
-
-
-void DemSolver::ContactTable::erase(std::size_t s)
-{
-    // Backward-shift deletion: later records of the probe run whose home
-    // slot is not in (s, k] move into the hole, so every record stays
-    // reachable from its home slot without tombstones
-    const std::size_t mask = keys_.size() - 1;
-    for (std::size_t k = (s + 1) & mask; keys_[k] != emptyKey(); k = (k + 1) & mask)
-    {
-        const std::size_t home = slot(keys_[k]);
-        const bool stays = (s <= k) ? (s < home && home <= k) : (s < home || home <= k);
-        if (stays) continue;
-        keys_[s] = keys_[k];
-        recs_[s] = recs_[k];
-        s = k;
-    }
-    keys_[s] = emptyKey();
-    --count_;
-}
-
-
-void DemSolver::ContactTable::purge(std::uint64_t stamp)
-{
-    // In place (no allocation, no clearing of the table): a record moved
-    // into slot s by erase(s) is examined again; those moved into earlier
-    // slots (a run wrapping round the end) were examined already
-    for (std::size_t s = 0; s < keys_.size(); ++s)
-    {
-        while (keys_[s] != emptyKey() && recs_[s].stamp != stamp) erase(s);
-    }
-}
-
-
-void DemSolver::ContactTable::clear()
-{
-    keys_.assign(keys_.size(), emptyKey());
-    count_ = 0;
+    wallHistory_.remap(keys);
+    historyAligned_ = true;
 }
 
 
 std::size_t DemSolver::historySize() const
 {
     std::size_t n = 0;
-    for (std::size_t k = 0; k < history_.capacity(); ++k)
+    for (const HistoryList* h : {&pairHistory_, &wallHistory_})
     {
-        n += history_.used(k) && history_.record(k).stamp == evaluation_;
+        for (const ContactRecord& rec : h->recs) n += rec.stamp == evaluation_;
     }
     return n;
 }
@@ -912,22 +915,24 @@ std::size_t DemSolver::historySize() const
 std::vector<ContactHistoryEntry> DemSolver::contactHistory() const
 {
     std::vector<ContactHistoryEntry> out;
-    out.reserve(history_.size());
-    for (std::size_t k = 0; k < history_.capacity(); ++k)
+    for (const HistoryList* h : {&pairHistory_, &wallHistory_})
     {
-        if (!history_.used(k)) continue;
-        const ContactRecord& rec = history_.record(k);
-        if (rec.stamp != evaluation_) continue;   // not seen last time
-        ContactHistoryEntry e;
-        e.first = static_cast<std::size_t>(history_.key(k) >> 32);
-        const std::uint64_t low = history_.key(k) & 0xffffffffull;
-        e.wall = (low & 0x80000000ull) != 0;
-        e.second = static_cast<std::size_t>(e.wall ? (low & 0x7fffffffull) : low);
-        e.touching = rec.touching;
-        e.spring = rec.xi;
-        e.normal = rec.normal;
-        out.push_back(e);
+        for (std::size_t k = 0; k < h->keys.size(); ++k)
+        {
+            const ContactRecord& rec = h->recs[k];
+            if (rec.stamp != evaluation_) continue;   // not seen last time
+            ContactHistoryEntry e;
+            e.first = static_cast<std::size_t>(h->keys[k] >> 32);
+            const std::uint64_t low = h->keys[k] & 0xffffffffull;
+            e.wall = (low & 0x80000000ull) != 0;
+            e.second = static_cast<std::size_t>(e.wall ? (low & 0x7fffffffull) : low);
+            e.touching = rec.touching;
+            e.spring = rec.xi;
+            e.normal = rec.normal;
+            out.push_back(e);
+        }
     }
+    // (already in this order: pairs then walls, each by key)
     std::sort
     (
         out.begin(), out.end(),
@@ -946,7 +951,10 @@ void DemSolver::restoreContacts(const std::vector<ContactHistoryEntry>& history)
 {
     const std::size_t n = system_.size();
     const std::size_t nWalls = system_.walls().size();
-    history_.clear();
+    // Records by key (a later entry of the same key wins); the next
+    // evaluation rebuilds the candidate lists and aligns them
+    std::vector<std::pair<std::uint64_t, ContactRecord>> byKey;
+    byKey.reserve(history.size());
     for (const ContactHistoryEntry& e : history)
     {
         if (e.first >= n || (e.wall ? e.second >= nWalls : e.second >= n))
@@ -961,8 +969,27 @@ void DemSolver::restoreContacts(const std::vector<ContactHistoryEntry>& history)
         rec.normal = e.normal;
         rec.touching = e.touching;
         rec.stamp = evaluation_;
-        history_[e.wall ? wallKey(e.first, e.second) : pairKey(e.first, e.second)] = rec;
+        byKey.emplace_back(e.wall ? wallKey(e.first, e.second) : pairKey(e.first, e.second), rec);
     }
+    std::stable_sort
+    (
+        byKey.begin(), byKey.end(),
+        [](const std::pair<std::uint64_t, ContactRecord>& a,
+           const std::pair<std::uint64_t, ContactRecord>& b)
+        {
+            return a.first < b.first;
+        }
+    );
+    pairHistory_.clear();
+    wallHistory_.clear();
+    for (std::size_t k = 0; k < byKey.size(); ++k)
+    {
+        if (k + 1 < byKey.size() && byKey[k + 1].first == byKey[k].first) continue;
+        HistoryList& h = (byKey[k].first & 0x80000000ull) ? wallHistory_ : pairHistory_;
+        h.keys.push_back(byKey[k].first);
+        h.recs.push_back(byKey[k].second);
+    }
+    historyAligned_ = false;
     forcesValid_ = true;
 }
 

@@ -53,6 +53,7 @@ SourceFiles
 #include "superDEM/ParticleSystem.H"
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <unordered_map>
@@ -234,86 +235,27 @@ private:
         Eigen::Vector3d normal;
         bool touching;
         //- Force evaluation that last visited the record; a record not
-        //  visited by the previous evaluation is dead (as if erased; dead
-        //  records are removed every 32 evaluations)
+        //  visited by the previous evaluation is dead (as if erased; a
+        //  fresh record has stamp 0, which is never live)
         std::uint64_t stamp;
     };
 
-    //- Contact records by key: open addressing with linear probing in
-    //  flat arrays (no node allocation, few cache misses); records leave
-    //  only through purge(), which removes them in place
-    class ContactTable
+    //- Contact records in the order of a candidate list: recs[k] is the
+    //  record of keys[k], keys ascending. The history of the particle
+    //  pairs follows the Verlet list (keys[k] = pairKey of pair k), that of
+    //  the walls the wall candidates, so the force loop finds a record by
+    //  the candidate's index, without a search, and walks it in memory
+    //  order. remap() carries the records over when a list is rebuilt.
+    struct HistoryList
     {
-    public:
+        std::vector<std::uint64_t> keys;
+        std::vector<ContactRecord> recs;
 
-        ContactTable() : bits_(0), count_(0) {}
+        //- Make keys = newKeys (ascending), keeping the record of every key
+        //  in both, new keys with a fresh record (never live, not touching)
+        void remap(const std::vector<std::uint64_t>& newKeys);
 
-        //- The record of key, inserted zero-initialised if absent (the
-        //  reference is valid until the next insertion). Inline when the
-        //  key sits in its home slot, as most contacts do
-        ContactRecord& operator[](std::uint64_t key)
-        {
-            if (!keys_.empty())
-            {
-                const std::size_t s = slot(key);
-                if (keys_[s] == key) return recs_[s];
-            }
-            return probe(key);
-        }
-
-        //- The record of key, or nullptr
-        ContactRecord* find(std::uint64_t key);
-
-        //- The slot of key, or capacity() if absent (read-only, as find)
-        std::size_t findSlot(std::uint64_t key) const;
-
-        //- The record of key: at slot if it still holds key (a slot from
-        //  findSlot, or capacity() for unknown), else operator[]
-        ContactRecord& at(std::size_t slot, std::uint64_t key)
-        {
-            return (slot < keys_.size() && keys_[slot] == key) ? recs_[slot] : (*this)[key];
-        }
-
-        //- The record of key, or nullptr (read-only; several threads may
-        //  search at once while nobody inserts)
-        const ContactRecord* find(std::uint64_t key) const;
-
-        //- Keep only the records with the given stamp
-        void purge(std::uint64_t stamp);
-
-        void clear();
-
-        std::size_t size() const { return count_; }
-        std::size_t capacity() const { return keys_.size(); }
-        bool used(std::size_t s) const { return keys_[s] != emptyKey(); }
-        std::uint64_t key(std::size_t s) const { return keys_[s]; }
-        const ContactRecord& record(std::size_t s) const { return recs_[s]; }
-
-    private:
-
-        static std::uint64_t emptyKey() { return ~static_cast<std::uint64_t>(0); }
-
-        //- Home slot of key. Eight per first particle: the records of
-        //  particle i lie together and the force loop (pairs in increasing
-        //  i) walks through memory in order instead of missing the cache on
-        //  every contact
-        std::size_t slot(std::uint64_t key) const
-        {
-            const std::uint64_t mask = (std::uint64_t(1) << bits_) - 1;
-            return static_cast<std::size_t>((((key >> 32) << 3) + (key & 7)) & mask);
-        }
-
-        //- operator[] past the home slot (rehashes first when the table
-        //  would be more than a quarter full)
-        ContactRecord& probe(std::uint64_t key);
-        void rehash(int bits);
-        //- Remove the record in slot s
-        void erase(std::size_t s);
-
-        int bits_;
-        std::size_t count_;
-        std::vector<std::uint64_t> keys_;
-        std::vector<ContactRecord> recs_;
+        void clear() { keys.clear(); recs.clear(); }
     };
 
     //- True if rec was visited by this or the previous evaluation
@@ -336,8 +278,9 @@ private:
         //- Second particle, or the wall index for a wall task
         std::size_t j;
         std::uint64_t key;
-        //- History slot found by the detection (ContactTable::at checks it)
-        std::size_t slot;
+        //- Index of the candidate in its list (Verlet pairs or wall
+        //  candidates), which is that of its history record
+        std::size_t index;
         //- Cached OBB axis given to the test, and the separating axis
         //  found (-1: boxes overlap; not used for sphere pairs and walls)
         int hint;
@@ -355,8 +298,14 @@ private:
     void detectWall(ContactTask& t) const;
 
     //- Apply the law for the detected contact of task t (a particle pair,
-    //  or with wall t.j)
-    void applyContact(const ContactTask& t, bool wallContact, double dt);
+    //  or with wall t.j) with its history record rec
+    void applyContact
+    (
+        const ContactTask& t,
+        bool wallContact,
+        ContactRecord& rec,
+        double dt
+    );
 
     //- Rolling resistance of a contact with j (j < 0: a wall)
     void applyRolling
@@ -369,28 +318,60 @@ private:
         double dt
     );
 
-    //- Sphere pair candidate i < j: closed-form detection and the law in
-    //  one pass (no task, no contact point; the result of detectPair and
+    //- A touching sphere contact, as the law needs it
+    struct SphereContact
+    {
+        std::size_t i;
+        //- Second particle, or -1 for a wall
+        long j;
+        const HertzMindlinParameters* prm;
+        //- Normal from i to j (or into the wall) and overlap
+        Eigen::Vector3d n;
+        double overlap;
+        //- Velocity of j (or the wall) minus that of i at the contact point
+        Eigen::Vector3d uRel;
+        double rEff;
+        double mEff;
+        //- Lever arms: the contact point is x_i + lI n = x_j - lJ n
+        double lI;
+        double lJ;
+    };
+
+    //- Sphere pair candidate i < j at distance vector d = x_j - x_i
+    //  (distSqr = |d|^2): closed-form detection and the law in one pass
+    //  (no task, no contact point; the result of detectPair and
     //  applyContact to round-off)
-    void sphereSphereContact(std::size_t i, std::size_t j, double dt);
-
-    //- Sphere i against wall w, likewise
-    void sphereWallContact(std::size_t i, std::size_t w, double dt);
-
-    //- The law for a touching sphere contact (j < 0: with a wall of
-    //  material matJ) along the normal n from i to j; the contact point
-    //  lies on the centre line midway between the surfaces, so every lever
-    //  arm is parallel to n
-    void sphereLaw
+    void sphereSphereContact
     (
         std::size_t i,
-        long j,
-        int matJ,
-        std::uint64_t key,
-        const Eigen::Vector3d& n,
-        double overlap,
+        std::size_t j,
+        const Eigen::Vector3d& d,
+        double distSqr,
+        ContactRecord& rec,
         double dt
     );
+
+    //- Sphere i against wall w, likewise
+    void sphereWallContact
+    (
+        std::size_t i,
+        std::size_t w,
+        ContactRecord& rec,
+        double dt
+    );
+
+    //- The law for a touching sphere contact; the contact point lies on
+    //  the centre line midway between the surfaces, so every lever arm is
+    //  parallel to n
+    void sphereLaw(const SphereContact& c, ContactRecord& rec, double dt);
+
+    //- R* and m* of the last sphere pair and what they were made from
+    struct EffectivePair
+    {
+        double rI, rJ, mI, mJ;
+        double rEff, mEff;
+    };
+    EffectivePair effective_;
 
     OrientedBox box(std::size_t i) const;
 
@@ -404,7 +385,13 @@ private:
     NarrowPhaseSettings narrow_;
     NeighbourSearch neighbours_;
     BroadPhase broad_;
-    ContactTable history_;
+    //- Contact history: the particle pairs' in the order of
+    //  neighbours_.pairs(), the walls' in that of wallList_ (once
+    //  historyAligned_; restoreContacts() leaves them sorted by key only,
+    //  and the next evaluation rebuilds the lists and remaps)
+    HistoryList pairHistory_;
+    HistoryList wallHistory_;
+    bool historyAligned_;
     SolverStatistics stats_;
     bool forcesValid_;
     double time_;
@@ -412,6 +399,10 @@ private:
     std::vector<double> rCache_;
     //- contactRadius() per particle for the current evaluation
     std::vector<double> radiusCache_;
+    //- Mass per particle as the contacts see it (-1: infinite, not Free)
+    std::vector<double> massCache_;
+    //- Gravity and buoyancy (m - rho_f V) g per particle (advance())
+    std::vector<Eigen::Vector3d> weight_;
     //- Bounding and contact radius per shape (filled per evaluation)
     std::vector<double> shapeRadius_;
     std::vector<double> shapeContactRadius_;
@@ -431,6 +422,9 @@ private:
     //- Rebuild wallList_ at xBuild_
     void buildWallList();
 
+    //- Remap pairHistory_ and wallHistory_ onto the lists just built
+    void alignHistory();
+
     //- Law parameters per material pair (n x n), refreshed every
     //  computeForces() (materials may be edited between calls)
     std::vector<HertzMindlinParameters> lawCache_;
@@ -438,6 +432,14 @@ private:
 
     //- Refresh lawCache_
     void updateLawCache();
+
+    //- Law parameters of materials a and b (throws for a pair never set)
+    const HertzMindlinParameters& lawParameters(int a, int b) const
+    {
+        const HertzMindlinParameters& prm = lawCache_[a*lawCacheMaterials_ + b];
+        if (std::isnan(prm.youngsModulus)) system_.materials().pair(a, b);   // throws
+        return prm;
+    }
 
     //- Thread count setting (0: OpenMP default)
     int threads_;
