@@ -52,9 +52,7 @@ DemSolver::DemSolver()
     lawCacheMaterials_(0),
     threads_(0),
     rotationsCurrent_(false)
-{
-    effective_ = EffectivePair();
-}
+{}
 
 
 int DemSolver::threads() const
@@ -267,6 +265,38 @@ void DemSolver::applyRolling
 }
 
 
+// (inline: the pair and the wall path each get the law without a call)
+inline void DemSolver::sphereLaw(const SphereContact& c, ContactRecord& rec, double dt)
+{
+    ParticleState& p = system_.particles();
+    if (!live(rec) || !rec.touching) rec.xi.setZero();
+    rec.touching = true;
+    rec.stamp = evaluation_;
+    rec.normal = c.n;
+
+    // (the kernel, not HertzMindlin::force: inlined here, its one use in
+    // this file)
+    const ContactForce f = hertzMindlinForce
+    (
+        *c.prm, c.n, c.overlap, c.uRel, c.rEff, c.mEff, dt, rec.xi
+    );
+
+    // Torques r x F with r along n: only the tangential force turns
+    const Eigen::Vector3d nxFt = c.n.cross(f.tangentialForce);
+    p.force[c.i] -= f.force;
+    p.torque[c.i] -= c.lI*nxFt;
+    if (c.j >= 0)
+    {
+        p.force[c.j] += f.force;
+        p.torque[c.j] -= c.lJ*nxFt;
+    }
+    if (c.prm->rollingFriction > 0.0)
+    {
+        applyRolling(*c.prm, c.i, c.j, c.rEff, f.normalForce, dt);
+    }
+}
+
+
 void DemSolver::sphereSphereContact
 (
     std::size_t i,
@@ -291,20 +321,9 @@ void DemSolver::sphereSphereContact
     c.i = i;
     c.j = static_cast<long>(j);
     c.prm = &lawParameters(p.material[i], p.material[j]);
-    // R* and m* of the last pair again when its radii and masses repeat
-    // (a bed of equal spheres computes them once)
-    const double mI = massCache_[i], mJ = massCache_[j];
-    if (!(rI == effective_.rI && rJ == effective_.rJ && mI == effective_.mI && mJ == effective_.mJ))
-    {
-        effective_.rI = rI;
-        effective_.rJ = rJ;
-        effective_.mI = mI;
-        effective_.mJ = mJ;
-        effective_.rEff = effectiveRadius(rI, rJ);
-        effective_.mEff = effectiveMass(mI, mJ);
-    }
-    c.rEff = effective_.rEff;
-    c.mEff = effective_.mEff;
+    // (equal spheres: R* and m* made once per evaluation)
+    c.rEff = equalSpheres_ ? equalREff_ : effectiveRadius(rI, rJ);
+    c.mEff = equalSpheres_ ? equalMEff_ : effectiveMass(massCache_[i], massCache_[j]);
     if (!(c.mEff > 0.0)) return;   // two bodies of infinite mass
 
     // The contact point lies midway between the surfaces on the centre line
@@ -349,37 +368,6 @@ void DemSolver::sphereWallContact
     c.lJ = 0.0;
     c.uRel = -p.velocity[i] - (c.lI*p.omega[i]).cross(c.n);
     sphereLaw(c, rec, dt);
-}
-
-
-void DemSolver::sphereLaw(const SphereContact& c, ContactRecord& rec, double dt)
-{
-    ParticleState& p = system_.particles();
-    if (!live(rec) || !rec.touching) rec.xi.setZero();
-    rec.touching = true;
-    rec.stamp = evaluation_;
-    rec.normal = c.n;
-
-    // (the kernel, not HertzMindlin::force: inlined here, its one use in
-    // this file)
-    const ContactForce f = hertzMindlinForce
-    (
-        *c.prm, c.n, c.overlap, c.uRel, c.rEff, c.mEff, dt, rec.xi
-    );
-
-    // Torques r x F with r along n: only the tangential force turns
-    const Eigen::Vector3d nxFt = c.n.cross(f.tangentialForce);
-    p.force[c.i] -= f.force;
-    p.torque[c.i] -= c.lI*nxFt;
-    if (c.j >= 0)
-    {
-        p.force[c.j] += f.force;
-        p.torque[c.j] -= c.lJ*nxFt;
-    }
-    if (c.prm->rollingFriction > 0.0)
-    {
-        applyRolling(*c.prm, c.i, c.j, c.rEff, f.normalForce, dt);
-    }
 }
 
 
@@ -530,6 +518,11 @@ void DemSolver::computeForces(double dt)
     }
     const long nl = static_cast<long>(n);
     double rMax = 0.0;
+    // All particles Free with one contact radius and mass (a bed of equal
+    // spheres): the candidates need no mode test, and every sphere pair
+    // has the same R* and m*
+    bool allFree = true;
+    bool allEqual = n > 0;
     for (long k = 0; k < nl; ++k)
     {
         const std::size_t i = static_cast<std::size_t>(k);
@@ -544,6 +537,15 @@ void DemSolver::computeForces(double dt)
         radiusCache_[i] = shapeContactRadius_[p.shape[i]];
         massCache_[i] = massForContact(p, i);
         rMax = std::max(rMax, rCache_[i]);
+        allFree = allFree && p.mode[i] == MotionMode::Free;
+        allEqual =
+            allEqual && radiusCache_[i] == radiusCache_[0] && massCache_[i] == massCache_[0];
+    }
+    equalSpheres_ = allEqual && !anyNonSphere;
+    if (equalSpheres_)
+    {
+        equalREff_ = effectiveRadius(radiusCache_[0], radiusCache_[0]);
+        equalMEff_ = effectiveMass(massCache_[0], massCache_[0]);
     }
     // Poses for the narrow phase: made once here, not twice per pair
     poses_.clear();
@@ -712,7 +714,7 @@ void DemSolver::computeForces(double dt)
     for (std::size_t k = 0; k < pairs.size(); ++k)
     {
         const std::size_t i = pairs[k].first, j = pairs[k].second;
-        if (p.mode[i] != MotionMode::Free && p.mode[j] != MotionMode::Free) continue;
+        if (!allFree && p.mode[i] != MotionMode::Free && p.mode[j] != MotionMode::Free) continue;
         const double rij = rCache_[i] + rCache_[j];
         const Eigen::Vector3d d = p.position[j] - p.position[i];
         const double distSqr = d.squaredNorm();
@@ -773,11 +775,15 @@ void DemSolver::advance(double dt, int nSubSteps)
     // Gravity and buoyancy per particle, constant over the sub-steps, and
     // the total loads as totalForce() and totalTorque() make them (the
     // same bits, without a call and a shape lookup per particle and kick)
+    // (and which bodies take the isotropic kick and drift: modes and
+    // inertias do not change during advance())
     weight_.resize(n);
+    isotropic_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
     {
         const double V = system_.particleShape(i).volume();
         weight_[i] = (p.mass[i] - fluidDensity_*V)*gravity_;
+        isotropic_[i] = Integrator::freeIsotropic(p, i);
     }
     auto force = [&](std::size_t i) -> Eigen::Vector3d
     {
@@ -818,7 +824,7 @@ void DemSolver::advance(double dt, int nSubSteps)
             for (long k = 0; k < nl; ++k)
             {
                 const std::size_t i = static_cast<std::size_t>(k);
-                if (Integrator::freeIsotropic(p, i))
+                if (isotropic_[i])
                 {
                     Integrator::kickIsotropic(p, i, force(i), torque(i), 0.5*dt);
                     Integrator::driftIsotropic(p, i, dt);
@@ -839,7 +845,7 @@ void DemSolver::advance(double dt, int nSubSteps)
             {
                 Integrator::kick(p, i, force(i), torque(i), 0.5*dt, rot_[i]);
             }
-            else if (Integrator::freeIsotropic(p, i))
+            else if (isotropic_[i])
             {
                 Integrator::kickIsotropic(p, i, force(i), torque(i), 0.5*dt);
             }

@@ -365,13 +365,11 @@ private:
     //  parallel to n
     void sphereLaw(const SphereContact& c, ContactRecord& rec, double dt);
 
-    //- R* and m* of the last sphere pair and what they were made from
-    struct EffectivePair
-    {
-        double rI, rJ, mI, mJ;
-        double rEff, mEff;
-    };
-    EffectivePair effective_;
+    //- True when all particles are spheres of one radius and mass (this
+    //  evaluation); then every sphere pair has these R* and m*
+    bool equalSpheres_ = false;
+    double equalREff_ = 0.0;
+    double equalMEff_ = 0.0;
 
     OrientedBox box(std::size_t i) const;
 
@@ -403,6 +401,8 @@ private:
     std::vector<double> massCache_;
     //- Gravity and buoyancy (m - rho_f V) g per particle (advance())
     std::vector<Eigen::Vector3d> weight_;
+    //- Integrator::freeIsotropic per particle (advance())
+    std::vector<char> isotropic_;
     //- Bounding and contact radius per shape (filled per evaluation)
     std::vector<double> shapeRadius_;
     std::vector<double> shapeContactRadius_;
