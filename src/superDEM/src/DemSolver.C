@@ -31,6 +31,13 @@ inline double massForContact(const ParticleState& p, std::size_t i)
     return p.mode[i] == MotionMode::Free ? p.mass[i] : -1.0;   // -1: infinite
 }
 
+//- Normal of a sphere pair from the centre difference d = x_j - x_i and
+//  dist = |d| (coincident centres: z, as sphereSphere)
+inline Eigen::Vector3d centreLineNormal(const Eigen::Vector3d& d, double dist)
+{
+    return dist > 0.0 ? Eigen::Vector3d(d/dist) : Eigen::Vector3d::UnitZ();
+}
+
 } // anonymous namespace
 
 
@@ -272,10 +279,11 @@ inline void DemSolver::sphereLaw(const SphereContact& c, ContactRecord& rec, dou
     if (!live(rec) || !rec.touching) rec.xi.setZero();
     rec.touching = true;
     rec.stamp = evaluation_;
-    rec.normal = c.n;
+    // (rec.normal is not kept: no sphere contact reads it, and
+    // contactHistory() makes it again from the positions)
 
-    // (the kernel, not HertzMindlin::force: inlined here, its one use in
-    // this file)
+    // (the kernel, not HertzMindlin::force: a call to the exported one
+    // goes through the PLT)
     const ContactForce f = hertzMindlinForce
     (
         *c.prm, c.n, c.overlap, c.uRel, c.rEff, c.mEff, dt, rec.xi
@@ -327,8 +335,7 @@ void DemSolver::sphereSphereContact
     if (!(c.mEff > 0.0)) return;   // two bodies of infinite mass
 
     // The contact point lies midway between the surfaces on the centre line
-    // (coincident centres: along z, as sphereSphere)
-    c.n = dist > 0.0 ? Eigen::Vector3d(d/dist) : Eigen::Vector3d::UnitZ();
+    c.n = centreLineNormal(d, dist);
     c.overlap = overlap;
     // Lever arms from the centres to the contact point (i: +lI n, j: -lJ n)
     c.lI = rI - 0.5*overlap;
@@ -432,8 +439,10 @@ void DemSolver::detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& r
         if (t.axis >= 0) return;
     }
     // The history is only read here; it changes in the serial pass
+    // (a zero normal: the record was a sphere pair's until a shape changed)
     const ContactRecord& found = pairHistory_.recs[t.index];
-    const Eigen::Vector3d* warm = live(found) ? &found.normal : nullptr;
+    const Eigen::Vector3d* warm =
+        live(found) && !found.normal.isZero(0.0) ? &found.normal : nullptr;
     const BodyPose& A = poses_[i];
     const BodyPose& B = poses_[j];
     // (cylinder pairs straight to their path: bodyBody's frame is the
@@ -935,6 +944,23 @@ std::vector<ContactHistoryEntry> DemSolver::contactHistory() const
             e.touching = rec.touching;
             e.spring = rec.xi;
             e.normal = rec.normal;
+            // Sphere contacts do not store their normal: it is the one the
+            // last evaluation used as long as the positions are those of
+            // that evaluation (as after advance())
+            const ParticleState& p = system_.particles();
+            if (e.wall && system_.particleShape(e.first).isSphere())
+            {
+                e.normal = -system_.walls()[e.second].normal;
+            }
+            else if
+            (
+                !e.wall && system_.particleShape(e.first).isSphere()
+             && system_.particleShape(e.second).isSphere()
+            )
+            {
+                const Eigen::Vector3d d = p.position[e.second] - p.position[e.first];
+                e.normal = centreLineNormal(d, std::sqrt(d.squaredNorm()));
+            }
             out.push_back(e);
         }
     }

@@ -389,6 +389,45 @@ TEST(ContactLaw, SpherePathMatchesGenericFormulas)
 }
 
 
+// Sphere contacts keep no normal in their history record: contactHistory()
+// reports the one the law used (the centre line, or into the wall), and a
+// pair whose sphere then becomes an ellipsoid starts its narrow phase cold
+// instead of from the record's zero normal
+TEST(ContactLaw, SphereHistoryNormalsAndShapeChange)
+{
+    Bench s;
+    init(s, 0.5, 0.4);
+    ParticleSystem& ps = s.dem.system();
+    ps.addWall(PlaneWall(Vector3d::Zero(), Vector3d::UnitZ(), s.mat));
+    ps.addParticle(s.sphere, s.mat, Vector3d(0.01, 0.01, R - 1e-5));
+    ps.addParticle(s.sphere, s.mat, Vector3d(0.01 + 1.2*R, 0.01 + 1.3*R, R + 1e-4));
+    s.dem.advance(1e-7, 3);
+    ASSERT_EQ(s.dem.statistics().particleContacts, 1u);
+    ASSERT_EQ(s.dem.statistics().wallContacts, 1u);
+    const ParticleState& p = ps.particles();
+    const std::vector<ContactHistoryEntry> h = s.dem.contactHistory();
+    ASSERT_EQ(h.size(), 2u);
+    for (const ContactHistoryEntry& e : h)
+    {
+        EXPECT_TRUE(e.touching);
+        const Vector3d d = p.position[1] - p.position[0];
+        const Vector3d n = e.wall ? Vector3d(-Vector3d::UnitZ()) : Vector3d(d/d.norm());
+        EXPECT_EQ(e.normal, n) << e.wall;
+    }
+
+    const int ellipsoid = ps.addShape(Superquadric(1.1*R, R, R, 1.0, 1.0));
+    ps.particles().shape[1] = ellipsoid;
+    s.dem.invalidateForces();
+    s.dem.advance(1e-7, 2);
+    EXPECT_EQ(s.dem.statistics().particleContacts, 1u);
+    for (std::size_t i = 0; i < 2; ++i)
+    {
+        EXPECT_TRUE(p.position[i].allFinite()) << i;
+        EXPECT_TRUE(p.force[i].allFinite()) << i;
+    }
+}
+
+
 // The particle-wall candidates are listed with the neighbour list: a wall
 // added between two evaluations is still seen, and so is a particle moved
 // to a wall by hand
