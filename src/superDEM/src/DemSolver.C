@@ -15,6 +15,15 @@
 #include <omp.h>
 #endif
 
+// Inlined into every caller, not only into one: the candidate loops call
+// the sphere paths once per contact, and an out-of-line call there also
+// made them load every array they read again after each contact
+#if defined(__GNUC__)
+#define SUPERDEM_ALWAYS_INLINE __attribute__((always_inline)) inline
+#else
+#define SUPERDEM_ALWAYS_INLINE inline
+#endif
+
 namespace superDEM
 {
 
@@ -305,7 +314,7 @@ inline void DemSolver::sphereLaw(const SphereContact& c, ContactRecord& rec, dou
 }
 
 
-void DemSolver::sphereSphereContact
+SUPERDEM_ALWAYS_INLINE void DemSolver::sphereSphereContact
 (
     std::size_t i,
     std::size_t j,
@@ -346,7 +355,7 @@ void DemSolver::sphereSphereContact
 }
 
 
-void DemSolver::sphereWallContact
+SUPERDEM_ALWAYS_INLINE void DemSolver::sphereWallContact
 (
     std::size_t i,
     std::size_t w,

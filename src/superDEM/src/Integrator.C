@@ -8,30 +8,6 @@
 namespace superDEM
 {
 
-Eigen::Quaterniond Integrator::rotationQuaternion(const Eigen::Vector3d& theta)
-{
-    const double angle = theta.norm();
-    if (angle < 1e-300) return Eigen::Quaterniond::Identity();
-    const double half = 0.5*angle;
-    // sin(x)/x and cos(x) by their series near zero: full accuracy (the
-    // next terms are below 1e-26), and the turn of a time step needs no
-    // libm call
-    double c, s;
-    if (half < 1e-4)
-    {
-        const double h2 = half*half;
-        s = 0.5*(1.0 - h2/6.0);
-        c = 1.0 - 0.5*h2*(1.0 - h2/12.0);
-    }
-    else
-    {
-        s = std::sin(half)/angle;
-        c = std::cos(half);
-    }
-    return Eigen::Quaterniond(c, s*theta.x(), s*theta.y(), s*theta.z());
-}
-
-
 namespace
 {
 
