@@ -337,8 +337,11 @@ SUPERDEM_ALWAYS_INLINE void DemSolver::sphereSphereContact
     SphereContact c;
     c.i = i;
     c.j = static_cast<long>(j);
-    c.prm = &lawParameters(p.material[i], p.material[j]);
-    // (equal spheres: R* and m* made once per evaluation)
+    // (equal spheres: the law parameters, R* and m* once per evaluation; a
+    // pair never set goes to lawParameters, which throws)
+    c.prm = equalSpheres_ && !std::isnan(equalLaw_->youngsModulus)
+      ? equalLaw_
+      : &lawParameters(p.material[i], p.material[j]);
     c.rEff = equalSpheres_ ? equalREff_ : effectiveRadius(rI, rJ);
     c.mEff = equalSpheres_ ? equalMEff_ : effectiveMass(massCache_[i], massCache_[j]);
     if (!(c.mEff > 0.0)) return;   // two bodies of infinite mass
@@ -536,9 +539,9 @@ void DemSolver::computeForces(double dt)
     }
     const long nl = static_cast<long>(n);
     double rMax = 0.0;
-    // All particles Free with one contact radius and mass (a bed of equal
-    // spheres): the candidates need no mode test, and every sphere pair
-    // has the same R* and m*
+    // All particles Free, and all of one contact radius, mass and material
+    // (a bed of equal spheres): the candidates need no mode test, and
+    // every sphere pair has the same law parameters, R* and m*
     bool allFree = true;
     bool allEqual = n > 0;
     for (long k = 0; k < nl; ++k)
@@ -556,14 +559,15 @@ void DemSolver::computeForces(double dt)
         massCache_[i] = massForContact(p, i);
         rMax = std::max(rMax, rCache_[i]);
         allFree = allFree && p.mode[i] == MotionMode::Free;
-        allEqual =
-            allEqual && radiusCache_[i] == radiusCache_[0] && massCache_[i] == massCache_[0];
+        allEqual = allEqual && radiusCache_[i] == radiusCache_[0]
+         && massCache_[i] == massCache_[0] && p.material[i] == p.material[0];
     }
     equalSpheres_ = allEqual && !anyNonSphere;
     if (equalSpheres_)
     {
         equalREff_ = effectiveRadius(radiusCache_[0], radiusCache_[0]);
         equalMEff_ = effectiveMass(massCache_[0], massCache_[0]);
+        equalLaw_ = &lawCache_[p.material[0]*lawCacheMaterials_ + p.material[0]];
     }
     // Poses for the narrow phase: made once here, not twice per pair
     poses_.clear();

@@ -365,9 +365,11 @@ private:
     //  parallel to n
     void sphereLaw(const SphereContact& c, ContactRecord& rec, double dt);
 
-    //- True when all particles are spheres of one radius and mass (this
-    //  evaluation); then every sphere pair has these R* and m*
+    //- True when all particles are spheres of one radius, mass and
+    //  material (this evaluation); then every sphere pair has these law
+    //  parameters (in lawCache_), R* and m*
     bool equalSpheres_ = false;
+    const HertzMindlinParameters* equalLaw_ = nullptr;
     double equalREff_ = 0.0;
     double equalMEff_ = 0.0;
 
