@@ -683,8 +683,10 @@ void DemSolver::computeForces(double dt)
     // the same bits as the parallel path: a task reads only its own
     // history record, which no other task writes). Several: candidates
     // (serial, cheap), detection (parallel), then the serial part in the
-    // serial order.
-    const bool fused = nThreads <= 1;
+    // serial order. All-sphere systems stay fused on any number of threads:
+    // their detection is a distance test, cheaper than queueing a task
+    // (the sphere bed ran at 0.65x on 2 threads against 1)
+    const bool fused = nThreads <= 1 || !anyNonSphere;
     pairTasks_.clear();
     wallTasks_.clear();
     // A candidate: detected and finished at once, or queued for detection
