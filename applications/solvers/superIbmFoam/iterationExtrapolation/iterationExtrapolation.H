@@ -45,7 +45,9 @@ Description
     \endverbatim
 
     Only for a steady iteration (ddt steadyState): in time marching the
-    same jump would be a wrong solution of the time steps.
+    same jump would be a wrong solution of the time steps. The snapshots
+    live in memory only: a restarted run collects them again. In parallel
+    the inner products are global sums, so every rank jumps alike.
 
 SourceFiles
     iterationExtrapolation.C
