@@ -73,3 +73,16 @@ def test_extrapolation_refused_in_time_marching(tmp_path):
     with pytest.raises(RuntimeError) as err:
         cases.run(tmp_path, "superIbmFoam")
     assert "for a steady iteration (ddt steadyState)" in str(err.value)
+
+
+def test_extrapolation_on_two_ranks_matches_serial(tmp_path, runs):
+    """The jumps use global inner products, so 2 ranks jump where the serial
+    run does: the same C_D after 200 iterations within solver tolerance."""
+    c = small_case(tmp_path, 200, 50)
+    cases.run(tmp_path, "decomposePar")
+    log = cases.run(tmp_path, "superIbmFoam", parallel=2).read_text()
+    assert log.count("iterationExtrapolation: one mode") + log.count("two modes") >= 1
+    par = particle_series(tmp_path, c.particle_name())["Cd"]
+    serial = runs["jump"][1]
+    assert len(par) == len(serial) == 200
+    assert abs(par[-1] / serial[-1] - 1) < 1e-6
