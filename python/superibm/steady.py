@@ -17,7 +17,10 @@ are both below `tolerance`.  The range alone fires too early on a slowly
 decaying mode (SIMPLE-C at low Re: C_D still moving 0.1 % per 100
 iterations) and at a turning point of C_D (two modes of opposite sign).
 `run_to_steady` runs the solver and checks the criterion on the time
-series it wrote.
+series it wrote.  (With iterationExtrapolation the solver also starts its
+windows again after a jump that moved C_D by more than half the tolerance;
+the written series does not mark jumps, so there the solver's own stop,
+read from its log, is the one that counts.)
 """
 
 import subprocess
