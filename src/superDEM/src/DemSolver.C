@@ -217,21 +217,20 @@ void DemSolver::applyContact
 
     const int matI = p.material[i];
     const int matJ = (j >= 0) ? p.material[j] : system_.walls()[t.j].material;
-    const HertzMindlinParameters& prm = lawCache_[matI*lawCacheMaterials_ + matJ];
-    if (std::isnan(prm.youngsModulus)) system_.materials().pair(matI, matJ);  // throws
+    const HertzMindlinParameters& prm = lawParameters(matI, matJ);
 
     const Eigen::Vector3d rI = g.point - p.position[i];
     const Eigen::Vector3d vI = p.velocity[i] + p.omega[i].cross(rI);
     Eigen::Vector3d vJ = Eigen::Vector3d::Zero();
     Eigen::Vector3d rJ = Eigen::Vector3d::Zero();
     double rEff = radiusCache_[i];
-    double mEff = massForContact(p, i);
+    double mEff = massCache_[i];
     if (j >= 0)
     {
         rJ = g.point - p.position[j];
         vJ = p.velocity[j] + p.omega[j].cross(rJ);
         rEff = effectiveRadius(rEff, radiusCache_[j]);
-        mEff = effectiveMass(mEff, massForContact(p, j));
+        mEff = effectiveMass(mEff, massCache_[j]);
     }
     if (!(mEff > 0.0)) return;   // two bodies of infinite mass
 

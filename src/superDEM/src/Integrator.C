@@ -37,15 +37,13 @@ inline void kickWith
         case MotionMode::Free:
             break;
     }
-    p.velocity[i] += (h/p.mass[i])*F;
-
-    const Eigen::Vector3d& I = p.inertia[i];
-    if (I(0) == I(1) && I(1) == I(2))
+    if (Integrator::isotropic(p.inertia[i]))
     {
         // Isotropic (spheres): the same in every frame
-        p.omega[i] += (h/I(0))*T;
+        Integrator::kickIsotropic(p, i, F, T, h);
         return;
     }
+    p.velocity[i] += (h/p.mass[i])*F;
     // Angular momentum kick in the body frame: I dw_b = h R^T T
     const Eigen::Matrix3d& R = rotation();
     Eigen::Vector3d wb = R.transpose()*p.omega[i];
@@ -96,10 +94,10 @@ int Integrator::freeRotation
     double dt
 )
 {
-    if (I(0) == I(1) && I(1) == I(2))
+    if (isotropic(I))
     {
-        // Isotropic: omega is constant, the body turns about it
-        q = (rotationQuaternion(dt*omegaWorld)*q).normalized();
+        // omega is constant, the body turns about it
+        q = turned(q, dt*omegaWorld);
         return 0;
     }
     Eigen::Matrix3d R = rotationMatrix(q);
@@ -116,9 +114,9 @@ int Integrator::freeRotation
     Eigen::Matrix3d& R
 )
 {
-    if (I(0) == I(1) && I(1) == I(2))
+    if (isotropic(I))
     {
-        q = (rotationQuaternion(dt*omegaWorld)*q).normalized();
+        q = turned(q, dt*omegaWorld);
         R = rotationMatrix(q);
         return 0;
     }
@@ -155,8 +153,7 @@ void Integrator::drift(ParticleState& p, std::size_t i, double dt)
             return;
         case MotionMode::Prescribed:
             p.position[i] += dt*p.prescribedVelocity[i];
-            p.orientation[i] =
-                (rotationQuaternion(dt*p.prescribedOmega[i])*p.orientation[i]).normalized();
+            p.orientation[i] = turned(p.orientation[i], dt*p.prescribedOmega[i]);
             p.velocity[i] = p.prescribedVelocity[i];
             p.omega[i] = p.prescribedOmega[i];
             return;

@@ -56,7 +56,6 @@ SourceFiles
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 namespace superDEM

@@ -126,12 +126,28 @@ public:
         return Eigen::Quaterniond(c, s*theta.x(), s*theta.y(), s*theta.z());
     }
 
+    //- q turned by theta (axis * angle) in the world frame, normalised
+    static Eigen::Quaterniond turned
+    (
+        const Eigen::Quaterniond& q,
+        const Eigen::Vector3d& theta
+    )
+    {
+        return (rotationQuaternion(theta)*q).normalized();
+    }
+
+    //- True for equal principal moments: omega is then constant in a
+    //  torque-free rotation
+    static bool isotropic(const Eigen::Vector3d& I)
+    {
+        return I(0) == I(1) && I(1) == I(2);
+    }
+
     //- True for a Free body with isotropic inertia (a sphere): it takes
     //  kickIsotropic and driftIsotropic
     static bool freeIsotropic(const ParticleState& p, std::size_t i)
     {
-        const Eigen::Vector3d& I = p.inertia[i];
-        return p.mode[i] == MotionMode::Free && I(0) == I(1) && I(1) == I(2);
+        return p.mode[i] == MotionMode::Free && isotropic(p.inertia[i]);
     }
 
     //- kick of a freeIsotropic body (the same bits, inline: no frames)
@@ -153,8 +169,7 @@ public:
     static void driftIsotropic(ParticleState& p, std::size_t i, double dt)
     {
         p.position[i] += dt*p.velocity[i];
-        p.orientation[i] =
-            (rotationQuaternion(dt*p.omega[i])*p.orientation[i]).normalized();
+        p.orientation[i] = turned(p.orientation[i], dt*p.omega[i]);
     }
 };
 
