@@ -382,15 +382,19 @@ bool Foam::immersedBoundary::steady()
     // After a jump of the iteration that moved a C_D by more than half the
     // tolerance the samples before it belong to another sequence: forget
     // them (a smaller jump is part of the settling the stop judges)
+    scalarList cd(names_.size());
+    forAll(names_, i)
+    {
+        cd[i] = (hydroForce_[i] & dragDir_)/forceScale(i);
+    }
     if (jumped_ && historyTime_.size())
     {
         jumped_ = false;
         bool big = false;
         forAll(names_, i)
         {
-            const scalar cd = (hydroForce_[i] & dragDir_)/forceScale(i);
             const scalar before = historyCd_[i].last();
-            big = big || mag(cd - before) > 0.5*steadyTolerance_*max(mag(cd), VSMALL);
+            big = big || mag(cd[i] - before) > 0.5*steadyTolerance_*max(mag(cd[i]), VSMALL);
         }
         if (big)
         {
@@ -406,7 +410,7 @@ bool Foam::immersedBoundary::steady()
     historyTime_.append(t);
     forAll(names_, i)
     {
-        historyCd_[i].append((hydroForce_[i] & dragDir_)/forceScale(i));
+        historyCd_[i].append(cd[i]);
     }
 
     // Keep three windows and one sample at or before their start
