@@ -191,6 +191,18 @@ double Superquadric::radialDistance(const Eigen::Vector3d& x) const
 }
 
 
+double Superquadric::surfaceDistance(const Eigen::Vector3d& x) const
+{
+    if (sphere_) return x.norm() - a_;
+    const double rho = scaledInsideOutside(x);
+    const double g = gradient(x).norm();
+    // rho is homogeneous of degree one, so grad rho is bounded away from
+    // zero except at the centre
+    if (!(rho > 0.0) || !(g > 0.0)) return -std::min(a_, std::min(b_, c_));
+    return (rho - 1.0)/g;
+}
+
+
 Eigen::Vector3d Superquadric::radialProjection(const Eigen::Vector3d& x) const
 {
     const double rho = scaledInsideOutside(x);

@@ -315,3 +315,45 @@ TEST(Superquadric, ParametricSurfaceAndTriangulation)
         for (const Vector3d& p : m.points) EXPECT_NEAR(q.scaledInsideOutside(p), 1.0, 1e-12);
     }
 }
+
+
+TEST(Superquadric, SurfaceDistanceNearTheSurface)
+{
+    // exact for a sphere and on the axes of an ellipsoid
+    const Superquadric sphere = Superquadric::sphere(0.7);
+    EXPECT_DOUBLE_EQ(sphere.surfaceDistance(Vector3d(0.3, -0.4, 1.2)),
+                     Vector3d(0.3, -0.4, 1.2).norm() - 0.7);
+    const Superquadric ell(1.0, 0.5, 2.0, 1.0, 1.0);
+    EXPECT_NEAR(ell.surfaceDistance(Vector3d(1.2, 0, 0)), 0.2, 1e-12);
+    EXPECT_NEAR(ell.surfaceDistance(Vector3d(0, -0.45, 0)), -0.05, 1e-12);
+    EXPECT_NEAR(ell.surfaceDistance(Vector3d(0, 0, -1.5)), -0.5, 1e-12);
+
+    // off the axes: x = s + t n is at distance t from the surface point s;
+    // the first-order estimate is within t^2/(radius of curvature), while
+    // the radial distance is off to first order where the ray is oblique
+    double worstRadial = 0.0;
+    for (int k = 1; k < 12; ++k)
+    {
+        const double eta = -1.4 + 0.25*k, omega = 0.55*k;
+        const Vector3d s = ell.surfacePoint(eta, omega);
+        const Vector3d n = ell.normal(s);
+        for (double t : {-0.04, -0.01, 0.01, 0.04})
+        {
+            const Vector3d x = s + t*n;
+            // smallest radius of curvature of this ellipsoid: b^2/c = 0.125
+            EXPECT_NEAR(ell.surfaceDistance(x), t, t*t/0.125) << k << " " << t;
+            worstRadial =
+                std::max(worstRadial, std::abs(ell.radialDistance(x) - t)/std::abs(t));
+        }
+    }
+    EXPECT_GT(worstRadial, 0.2);
+
+    // flat faces of a box-like shape and of the paper's cylinder
+    const Superquadric box(1.0, 1.0, 1.0, 0.1, 0.1);
+    EXPECT_NEAR(box.surfaceDistance(Vector3d(1.1, 0.2, 0.3)), 0.1, 2e-3);
+    const Superquadric cyl(0.5, 0.5, 1.0, 1e-4, 1.0);
+    EXPECT_NEAR(cyl.surfaceDistance(Vector3d(0.55, 0.0, 0.3)), 0.05, 1e-6);
+    EXPECT_NEAR(cyl.surfaceDistance(Vector3d(0.0, 0.2, 1.03)), 0.03, 1e-6);
+    EXPECT_NEAR(cyl.surfaceDistance(Vector3d(0.1, 0.2, -0.9)), -0.1, 1e-6);
+    EXPECT_TRUE(std::isfinite(cyl.surfaceDistance(Vector3d::Zero())));
+}

@@ -118,6 +118,15 @@ public:
         //  sphere; at the centre returns -min(a, b, c).
         double radialDistance(const Eigen::Vector3d& x) const;
 
+        //- Signed distance to the surface to first order, (rho - 1)/|grad
+        //  rho|: the distance to the tangent plane of the level set through
+        //  x, negative inside. Exact for a sphere, on the axes of an
+        //  ellipsoid and over the flat faces of a box-like shape; near the
+        //  surface the error is of order curvature x distance^2, unlike the
+        //  radial distance, which is too large by 1/cos of the angle between
+        //  the ray and the normal.
+        double surfaceDistance(const Eigen::Vector3d& x) const;
+
         //- Gradient of the scaled function rho (homogeneous of degree zero,
         //  well scaled; parallel to the gradient of f)
         Eigen::Vector3d gradient(const Eigen::Vector3d& x) const;
