@@ -50,6 +50,12 @@ target_compile_options(superDEM PRIVATE -Wall -Wextra)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(superDEM PRIVATE -fno-semantic-interposition)
 endif()
+# Nothing here reads errno: without it, every std::sqrt is the bare
+# instruction instead of the instruction, a test and a call kept for
+# negative arguments. The results are the same (IEEE sqrt either way).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(superDEM PRIVATE -fno-math-errno)
+endif()
 
 # Optional OpenMP for the contact detection and the integration loops
 # (DemSolver::setThreads, OMP_NUM_THREADS); results do not depend on the
