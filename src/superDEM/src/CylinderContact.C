@@ -589,16 +589,22 @@ bool smoothMinimum
 }
 
 
-//- Stratum of a normal n for the pair
+//- True if unit n lies on the face direction of axis u (to kinkTolerance).
+//  |n - (u.n) u|^2 = 1 - (u.n)^2: for |u.n| <= 1/2 it is at least 3/4, so
+//  the norm is only needed near the axis (the same answer, cheaper).
+inline bool onFace(const Eigen::Vector3d& u, double un, const Eigen::Vector3d& n)
+{
+    return std::abs(un) > 0.5 && (n - un*u).norm() <= kinkTolerance;
+}
+
+//- Stratum of a unit normal n for the pair
 Stratum classify(const Cylinder& A, const Cylinder& B, const Eigen::Vector3d& n)
 {
     const double au = A.axis.dot(n), bv = B.axis.dot(n);
-    const bool faceA = (n - au*A.axis).norm() <= kinkTolerance;
-    const bool faceB = (n - bv*B.axis).norm() <= kinkTolerance;
+    if (onFace(A.axis, au, n)) return Stratum::faceA;
+    if (onFace(B.axis, bv, n)) return Stratum::faceB;
     const bool sideA = std::abs(au) <= kinkTolerance;
     const bool sideB = std::abs(bv) <= kinkTolerance;
-    if (faceA) return Stratum::faceA;
-    if (faceB) return Stratum::faceB;
     if (sideA && sideB) return Stratum::cross;
     if (sideA) return Stratum::sideA;
     if (sideB) return Stratum::sideB;
