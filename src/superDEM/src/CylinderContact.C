@@ -60,29 +60,29 @@ const double gaussWeight[8] =
     0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763
 };
 
-//- Circular segment of a disc of radius r cut at relative sagitta
-//  q = sagitta/r in [0, 2]: area, and first moment about the disc centre
-//  along the segment's axis (stable for small q)
-inline void circularSegment(double r, double q, double& area, double& moment)
+//- Circular segments of a disc of radius r cut at the relative sagittae
+//  q[k] = sagitta/r (clamped to [0, 2]) of the 8 Gauss points: areas, and
+//  first moments about the disc centre along the segment's axis (stable
+//  for small q). Three passes over the points instead of one per point:
+//  the first and the last have no calls and GCC vectorises them (the
+//  per-point arithmetic is that of a single segment, the same bits).
+inline void circularSegments(double r, double q[8], double area[8], double moment[8])
 {
-    q = std::min(2.0, std::max(0.0, q));
+    double alpha[8];
+    for (int k = 0; k < 8; ++k) q[k] = std::min(2.0, std::max(0.0, q[k]));
     // half-angle alpha: cos(alpha) = 1 - q, sin(alpha) = sqrt(q (2 - q))
-    const double alpha = 2.0*std::asin(std::sqrt(0.5*q));
-    const double sa = std::sqrt(q*(2.0 - q));
-    const double x = 2.0*alpha;
-    // alpha - sin(alpha) cos(alpha) = (x - sin x)/2, by series when small
-    double xMinusSin;
-    if (x < 1e-2)
+    for (int k = 0; k < 8; ++k) alpha[k] = 2.0*std::asin(std::sqrt(0.5*q[k]));
+    for (int k = 0; k < 8; ++k)
     {
+        const double sa = std::sqrt(q[k]*(2.0 - q[k]));
+        const double x = 2.0*alpha[k];
+        // alpha - sin(alpha) cos(alpha) = (x - sin x)/2, by series when small
         const double x2 = x*x;
-        xMinusSin = x*x2*(1.0/6.0 - x2*(1.0/120.0 - x2/5040.0));
+        const double series = x*x2*(1.0/6.0 - x2*(1.0/120.0 - x2/5040.0));
+        const double xMinusSin = x < 1e-2 ? series : x - 2.0*sa*(1.0 - q[k]);
+        area[k] = 0.5*r*r*xMinusSin;
+        moment[k] = (2.0/3.0)*r*r*r*sa*sa*sa;
     }
-    else
-    {
-        xMinusSin = x - 2.0*sa*(1.0 - q);
-    }
-    area = 0.5*r*r*xMinusSin;
-    moment = (2.0/3.0)*r*r*r*sa*sa*sa;
 }
 
 
@@ -135,16 +135,20 @@ bool overlapCentroid
     if (t1 > t0 && s > 0.0)
     {
         const double half = 0.5*(t1 - t0), mid = 0.5*(t1 + t0);
+        double t[8], q[8], area[8], moment[8];
         for (int k = 0; k < 8; ++k)
         {
-            const double t = mid + half*gaussNode[k];
-            const double q = (e0 - cAbs*t)/(s*r);
-            double area, moment;
-            circularSegment(r, q, area, moment);
+            t[k] = mid + half*gaussNode[k];
+            q[k] = (e0 - cAbs*t[k])/(s*r);
+        }
+        circularSegments(r, q, area, moment);
+        // (summed in the order of the points)
+        for (int k = 0; k < 8; ++k)
+        {
             const double wk = half*gaussWeight[k];
-            V += wk*area;
-            Mt += wk*area*t;
-            Mw += wk*moment;
+            V += wk*area[k];
+            Mt += wk*area[k]*t[k];
+            Mw += wk*moment[k];
         }
     }
     if (!(V > 0.0)) return false;
