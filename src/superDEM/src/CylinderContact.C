@@ -9,6 +9,7 @@
 // with gradient G = sigma_A(n) + sigma_B(n) - d (= s_A(n) - s_B(-n)).
 
 #include "superDEM/NarrowPhase.H"
+#include "CylinderContactDetail.H"
 
 #include <algorithm>
 #include <cmath>
@@ -616,6 +617,25 @@ Stratum classify(const Cylinder& A, const Cylinder& B, const Eigen::Vector3d& n)
 }
 
 
+//- True if warm start w (last step's minimum, tilted by the motion since)
+//  is the crossing of the two side circles, within snap of both, and the
+//  crossed-axes candidate is the best of the closed forms
+inline bool crossingFollowed
+(
+    const Cylinder& A,
+    const Cylinder& B,
+    const Candidate& w,
+    const Candidate& best,
+    bool parallel,
+    double snap
+)
+{
+    if (parallel || best.stratum != Stratum::cross) return false;
+    if (w.stratum == Stratum::cross) return true;
+    return std::abs(A.axis.dot(w.normal)) < snap && std::abs(B.axis.dot(w.normal)) < snap;
+}
+
+
 //- Contact point on a face of P (normal np out of P's face, towards O):
 //  overlap-volume centroid of O against the face plane, clamped onto the
 //  face disc
@@ -755,7 +775,14 @@ ContactGeometry cylinderPlane(const BodyPose& P, const PlaneWall& w)
 }
 
 
-ContactGeometry cylinderCylinder
+namespace
+{
+
+//- The pair path; crossingShortcut: skip following a side circle when last
+//  step's crossing is still optimal (off only to test it against the full
+//  warm path)
+template<bool crossingShortcut>
+ContactGeometry cylinderPair
 (
     const BodyPose& PA,
     const BodyPose& PB,
@@ -877,7 +904,19 @@ ContactGeometry cylinderCylinder
         }
         if (w.stratum == Stratum::cross && parallel) w.stratum = Stratum::sideA;
         bool refined = false;
-        if (w.stratum == Stratum::sideA || w.stratum == Stratum::sideB)
+        if
+        (
+            crossingShortcut
+         && crossingFollowed(A, B, w, best, parallel, snap)
+         && optimal(A, B, d, best, gradTol)
+        )
+        {
+            // Last step's crossed sides, and the crossing (closed form,
+            // above) is still optimal: following a side circle would end
+            // on that corner again (one of every four contacts in a bed)
+            done = true;
+        }
+        else if (w.stratum == Stratum::sideA || w.stratum == Stratum::sideB)
         {
             const Eigen::Vector3d& pole = w.stratum == Stratum::sideA ? A.axis : B.axis;
             const Cylinder* other = parallel ? nullptr : (w.stratum == Stratum::sideA ? &B : &A);
@@ -897,7 +936,7 @@ ContactGeometry cylinderCylinder
         }
         // not refined (a kink stopped the descent) it may still be the
         // lowest so far and the start of (ii)
-        if (w.depth < best.depth) best = w;
+        if (!done && w.depth < best.depth) best = w;
         if (best.depth < 0.0) return separated();
         // a converged smooth minimum is optimal by itself
         if (refined && best.stratum == Stratum::smooth && best.depth == w.depth) done = true;
@@ -1015,6 +1054,32 @@ ContactGeometry cylinderCylinder
     }
     g.point = p + (0.5*n.dot(sA + sB) - n.dot(p))*n;
     return g;
+}
+
+} // anonymous namespace
+
+
+ContactGeometry cylinderCylinder
+(
+    const BodyPose& A,
+    const BodyPose& B,
+    const Eigen::Vector3d* warmNormal,
+    const NarrowPhaseSettings& settings
+)
+{
+    return cylinderPair<true>(A, B, warmNormal, settings);
+}
+
+
+ContactGeometry detail::cylinderCylinderFullWarmPath
+(
+    const BodyPose& A,
+    const BodyPose& B,
+    const Eigen::Vector3d* warmNormal,
+    const NarrowPhaseSettings& settings
+)
+{
+    return cylinderPair<false>(A, B, warmNormal, settings);
 }
 
 } // End namespace superDEM

@@ -6,6 +6,7 @@
 // superquadric path where that one is accurate.
 
 #include "superDEM/NarrowPhase.H"
+#include "../src/CylinderContactDetail.H"
 
 #include <gtest/gtest.h>
 
@@ -597,4 +598,67 @@ TEST(CylinderContact, CrossedSidesWarmStartEndsOnTheCorner)
             EXPECT_LE(g.iterations, 2) << skew << " " << tilt;
         }
     }
+}
+
+
+// Last step's crossing of the sides still optimal: the path skips following
+// a side circle to it (cylinderCylinder) and must give what following it
+// gives (detail::cylinderCylinderFullWarmPath) to round-off. Random crossed
+// pairs (sides touching at random skews and offsets along the axes), and
+// random pairs of any orientation, each moved and turned a little after
+// the cold start and warm-started from its normal.
+TEST(CylinderContact, FollowedCrossingMatchesFullWarmPath)
+{
+    const Superquadric cyl = bedCylinder();
+    std::mt19937_64 gen(23);
+    std::normal_distribution<double> N(0.0, 1.0);
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    int compared = 0, skipped = 0;
+    for (int k = 0; k < 2000; ++k)
+    {
+        const bool crossed = k < 1500;
+        Matrix3d RA, RB;
+        Vector3d xB;
+        if (crossed)
+        {
+            // A along a random direction, B crossing it at a random skew,
+            // their sides overlapping by up to 2 % of r
+            RA = Eigen::Quaterniond(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized()).toRotationMatrix();
+            const Vector3d uA = RA.col(2), e1 = uA.unitOrthogonal(), e2 = uA.cross(e1);
+            const double phi = pi*U(gen);
+            const Vector3d n = std::cos(phi)*e1 + std::sin(phi)*e2;   // side normal of A
+            const double skew = (0.05 + 0.95*0.5*(1.0 + U(gen)))*0.5*pi;
+            const Vector3d uB = Eigen::AngleAxisd(skew, n).toRotationMatrix()*uA;
+            RB = Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), uB).toRotationMatrix();
+            const double overlap = 0.02*r*0.5*(1.0 + U(gen));
+            xB = (2*r - overlap)*n + 0.8*l*U(gen)*uA + 0.8*l*U(gen)*uB;
+        }
+        else
+        {
+            RA = Eigen::Quaterniond(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized()).toRotationMatrix();
+            RB = Eigen::Quaterniond(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized()).toRotationMatrix();
+            xB = 1.6*r*Vector3d(N(gen), N(gen), N(gen)).normalized();
+        }
+        const BodyPose A(cyl, Vector3d::Zero(), RA);
+        const BodyPose B(cyl, xB, RB);
+        const ContactGeometry cold = cylinderCylinder(A, B);
+        // the next step: B moved by up to 1 um and turned by up to 1e-4 rad
+        const Vector3d turnAxis = Vector3d(N(gen), N(gen), N(gen)).normalized();
+        const BodyPose B2
+        (
+            cyl, xB + 1e-6*0.5*(1.0 + U(gen))*Vector3d(N(gen), N(gen), N(gen)).normalized(),
+            Eigen::AngleAxisd(1e-4*0.5*(1.0 + U(gen)), turnAxis).toRotationMatrix()*RB
+        );
+        const ContactGeometry fast = cylinderCylinder(A, B2, &cold.normal);
+        const ContactGeometry full = detail::cylinderCylinderFullWarmPath(A, B2, &cold.normal);
+        ASSERT_EQ(fast.touching, full.touching) << k;
+        EXPECT_EQ(fast.converged, full.converged) << k;
+        EXPECT_NEAR(fast.overlap, full.overlap, 1e-14*r) << k;
+        EXPECT_NEAR((fast.normal - full.normal).norm(), 0.0, 1e-13) << k;
+        EXPECT_NEAR((fast.point - full.point).norm(), 0.0, 1e-11*r) << k;
+        ++compared;
+        if (fast.iterations == 0 && full.iterations > 0) ++skipped;
+    }
+    std::printf("followed crossings: %d warm starts compared, %d took the shortcut\n", compared, skipped);
+    EXPECT_GE(skipped, 500);
 }
