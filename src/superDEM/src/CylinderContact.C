@@ -9,6 +9,7 @@
 // with gradient G = sigma_A(n) + sigma_B(n) - d (= s_A(n) - s_B(-n)).
 
 #include "superDEM/NarrowPhase.H"
+#include "CylinderContactDetail.H"
 
 #include <algorithm>
 #include <cmath>
@@ -60,29 +61,29 @@ const double gaussWeight[8] =
     0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763
 };
 
-//- Circular segment of a disc of radius r cut at relative sagitta
-//  q = sagitta/r in [0, 2]: area, and first moment about the disc centre
-//  along the segment's axis (stable for small q)
-inline void circularSegment(double r, double q, double& area, double& moment)
+//- Circular segments of a disc of radius r cut at the relative sagittae
+//  q[k] = sagitta/r (clamped to [0, 2]) of the 8 Gauss points: areas, and
+//  first moments about the disc centre along the segment's axis (stable
+//  for small q). Three passes over the points instead of one per point:
+//  the first and the last have no calls and GCC vectorises them (the
+//  per-point arithmetic is that of a single segment, the same bits).
+inline void circularSegments(double r, double q[8], double area[8], double moment[8])
 {
-    q = std::min(2.0, std::max(0.0, q));
+    double alpha[8];
+    for (int k = 0; k < 8; ++k) q[k] = std::min(2.0, std::max(0.0, q[k]));
     // half-angle alpha: cos(alpha) = 1 - q, sin(alpha) = sqrt(q (2 - q))
-    const double alpha = 2.0*std::asin(std::sqrt(0.5*q));
-    const double sa = std::sqrt(q*(2.0 - q));
-    const double x = 2.0*alpha;
-    // alpha - sin(alpha) cos(alpha) = (x - sin x)/2, by series when small
-    double xMinusSin;
-    if (x < 1e-2)
+    for (int k = 0; k < 8; ++k) alpha[k] = 2.0*std::asin(std::sqrt(0.5*q[k]));
+    for (int k = 0; k < 8; ++k)
     {
+        const double sa = std::sqrt(q[k]*(2.0 - q[k]));
+        const double x = 2.0*alpha[k];
+        // alpha - sin(alpha) cos(alpha) = (x - sin x)/2, by series when small
         const double x2 = x*x;
-        xMinusSin = x*x2*(1.0/6.0 - x2*(1.0/120.0 - x2/5040.0));
+        const double series = x*x2*(1.0/6.0 - x2*(1.0/120.0 - x2/5040.0));
+        const double xMinusSin = x < 1e-2 ? series : x - 2.0*sa*(1.0 - q[k]);
+        area[k] = 0.5*r*r*xMinusSin;
+        moment[k] = (2.0/3.0)*r*r*r*sa*sa*sa;
     }
-    else
-    {
-        xMinusSin = x - 2.0*sa*(1.0 - q);
-    }
-    area = 0.5*r*r*xMinusSin;
-    moment = (2.0/3.0)*r*r*r*sa*sa*sa;
 }
 
 
@@ -135,16 +136,20 @@ bool overlapCentroid
     if (t1 > t0 && s > 0.0)
     {
         const double half = 0.5*(t1 - t0), mid = 0.5*(t1 + t0);
+        double t[8], q[8], area[8], moment[8];
         for (int k = 0; k < 8; ++k)
         {
-            const double t = mid + half*gaussNode[k];
-            const double q = (e0 - cAbs*t)/(s*r);
-            double area, moment;
-            circularSegment(r, q, area, moment);
+            t[k] = mid + half*gaussNode[k];
+            q[k] = (e0 - cAbs*t[k])/(s*r);
+        }
+        circularSegments(r, q, area, moment);
+        // (summed in the order of the points)
+        for (int k = 0; k < 8; ++k)
+        {
             const double wk = half*gaussWeight[k];
-            V += wk*area;
-            Mt += wk*area*t;
-            Mw += wk*moment;
+            V += wk*area[k];
+            Mt += wk*area[k]*t[k];
+            Mw += wk*moment[k];
         }
     }
     if (!(V > 0.0)) return false;
@@ -589,20 +594,45 @@ bool smoothMinimum
 }
 
 
-//- Stratum of a normal n for the pair
+//- True if unit n lies on the face direction of axis u (to kinkTolerance).
+//  |n - (u.n) u|^2 = 1 - (u.n)^2: for |u.n| <= 1/2 it is at least 3/4, so
+//  the norm is only needed near the axis (the same answer, cheaper).
+inline bool onFace(const Eigen::Vector3d& u, double un, const Eigen::Vector3d& n)
+{
+    return std::abs(un) > 0.5 && (n - un*u).norm() <= kinkTolerance;
+}
+
+//- Stratum of a unit normal n for the pair
 Stratum classify(const Cylinder& A, const Cylinder& B, const Eigen::Vector3d& n)
 {
     const double au = A.axis.dot(n), bv = B.axis.dot(n);
-    const bool faceA = (n - au*A.axis).norm() <= kinkTolerance;
-    const bool faceB = (n - bv*B.axis).norm() <= kinkTolerance;
+    if (onFace(A.axis, au, n)) return Stratum::faceA;
+    if (onFace(B.axis, bv, n)) return Stratum::faceB;
     const bool sideA = std::abs(au) <= kinkTolerance;
     const bool sideB = std::abs(bv) <= kinkTolerance;
-    if (faceA) return Stratum::faceA;
-    if (faceB) return Stratum::faceB;
     if (sideA && sideB) return Stratum::cross;
     if (sideA) return Stratum::sideA;
     if (sideB) return Stratum::sideB;
     return Stratum::smooth;
+}
+
+
+//- True if warm start w (last step's minimum, tilted by the motion since)
+//  is the crossing of the two side circles, within snap of both, and the
+//  crossed-axes candidate is the best of the closed forms
+inline bool crossingFollowed
+(
+    const Cylinder& A,
+    const Cylinder& B,
+    const Candidate& w,
+    const Candidate& best,
+    bool parallel,
+    double snap
+)
+{
+    if (parallel || best.stratum != Stratum::cross) return false;
+    if (w.stratum == Stratum::cross) return true;
+    return std::abs(A.axis.dot(w.normal)) < snap && std::abs(B.axis.dot(w.normal)) < snap;
 }
 
 
@@ -745,7 +775,14 @@ ContactGeometry cylinderPlane(const BodyPose& P, const PlaneWall& w)
 }
 
 
-ContactGeometry cylinderCylinder
+namespace
+{
+
+//- The pair path; crossingShortcut: skip following a side circle when last
+//  step's crossing is still optimal (off only to test it against the full
+//  warm path)
+template<bool crossingShortcut>
+ContactGeometry cylinderPair
 (
     const BodyPose& PA,
     const BodyPose& PB,
@@ -867,7 +904,19 @@ ContactGeometry cylinderCylinder
         }
         if (w.stratum == Stratum::cross && parallel) w.stratum = Stratum::sideA;
         bool refined = false;
-        if (w.stratum == Stratum::sideA || w.stratum == Stratum::sideB)
+        if
+        (
+            crossingShortcut
+         && crossingFollowed(A, B, w, best, parallel, snap)
+         && optimal(A, B, d, best, gradTol)
+        )
+        {
+            // Last step's crossed sides, and the crossing (closed form,
+            // above) is still optimal: following a side circle would end
+            // on that corner again (one of every four contacts in a bed)
+            done = true;
+        }
+        else if (w.stratum == Stratum::sideA || w.stratum == Stratum::sideB)
         {
             const Eigen::Vector3d& pole = w.stratum == Stratum::sideA ? A.axis : B.axis;
             const Cylinder* other = parallel ? nullptr : (w.stratum == Stratum::sideA ? &B : &A);
@@ -887,7 +936,7 @@ ContactGeometry cylinderCylinder
         }
         // not refined (a kink stopped the descent) it may still be the
         // lowest so far and the start of (ii)
-        if (w.depth < best.depth) best = w;
+        if (!done && w.depth < best.depth) best = w;
         if (best.depth < 0.0) return separated();
         // a converged smooth minimum is optimal by itself
         if (refined && best.stratum == Stratum::smooth && best.depth == w.depth) done = true;
@@ -1005,6 +1054,32 @@ ContactGeometry cylinderCylinder
     }
     g.point = p + (0.5*n.dot(sA + sB) - n.dot(p))*n;
     return g;
+}
+
+} // anonymous namespace
+
+
+ContactGeometry cylinderCylinder
+(
+    const BodyPose& A,
+    const BodyPose& B,
+    const Eigen::Vector3d* warmNormal,
+    const NarrowPhaseSettings& settings
+)
+{
+    return cylinderPair<true>(A, B, warmNormal, settings);
+}
+
+
+ContactGeometry detail::cylinderCylinderFullWarmPath
+(
+    const BodyPose& A,
+    const BodyPose& B,
+    const Eigen::Vector3d* warmNormal,
+    const NarrowPhaseSettings& settings
+)
+{
+    return cylinderPair<false>(A, B, warmNormal, settings);
 }
 
 } // End namespace superDEM
