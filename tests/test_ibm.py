@@ -114,6 +114,63 @@ def test_stokes_drag_converges_to_zick_homsy(stokes_results):
     assert abs(err[32]) < 0.02
 
 
+def with_forcing(case, entries):
+    """Add `forcing { entries }` to the case's particleProperties."""
+    pp = case / "constant/particleProperties"
+    pp.write_text(pp.read_text().replace("particles\n", f"forcing {{ {entries} }}\n\nparticles\n", 1))
+
+
+@pytest.fixture(scope="module")
+def wall_results(tmp_path_factory):
+    out = {}
+    for n in (16, 32):
+        case = stokes_case(tmp_path_factory.mktemp(f"wall{n}"), n, end_time=2.0)
+        with_forcing(case, "method wall;")
+        cases.run(case, "superIbmFoam")
+        assert "wall forcing" in (case / "log.superIbmFoam").read_text()
+        out[n] = (case, stokes_drag_factor(case))
+    return out
+
+
+def test_wall_forcing_converges_to_zick_homsy_without_a_constant(wall_results):
+    """forcing { method wall; } has no calibrated rate: the cells next to
+    the inside ones make the viscous stencil exact for a linear wall
+    profile.  Measured: -1.54 % at D/dx = 8, -0.05 % at 16."""
+    k_ref = zick_homsy(math.pi / 6 / CUBE**3)
+    err = {n: wall_results[n][1] / k_ref - 1 for n in wall_results}
+    print("wall forcing, Stokes array K error:", {n / CUBE: e for n, e in err.items()})
+    assert abs(err[16]) < 0.02
+    assert abs(err[32]) < 0.005
+    assert abs(err[32]) < abs(err[16]) / 4      # second order or better
+
+
+def test_wall_forcing_two_ranks_give_serial_forces(wall_results, tmp_path):
+    """The sphere straddles the processor boundary: the inside neighbours
+    across it count (their centres from the patch's delta)."""
+    _, k_serial = wall_results[16]
+    case = stokes_case(tmp_path, 16, end_time=2.0)
+    with_forcing(case, "method wall;")
+    cases.run(case, "decomposePar", "-force")
+    cases.run(case, "superIbmFoam", parallel=2)
+    assert stokes_drag_factor(case) == pytest.approx(k_serial, rel=1e-6)
+
+
+@pytest.mark.parametrize("entries, message", [
+    ("method sharp;", "expected fraction or wall"),
+    ("method wall; scale matrix;", "method wall needs scale viscous"),
+    ("scale time;", "expected viscous or matrix"),
+    ("penaltyNumber -1;", "must be positive"),
+    ("rate 3;", "Unknown entry 'rate'"),
+])
+def test_bad_forcing_entries_stop_with_clear_errors(tmp_path, entries, message):
+    case = stokes_case(tmp_path, 8, end_time=0.05)
+    with_forcing(case, entries)
+    with pytest.raises(RuntimeError) as err:
+        cases.run(case, "superIbmFoam")
+    assert "FOAM FATAL IO ERROR" in str(err.value)
+    assert message in str(err.value)
+
+
 def test_steady_drag_does_not_depend_on_time_step(tmp_path, stokes_results):
     """The forcing rate is viscous, not 1/dt: ten times the time step
     converges to the same Stokes drag."""

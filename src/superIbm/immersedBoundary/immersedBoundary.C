@@ -165,7 +165,10 @@ void Foam::immersedBoundary::mapParticles(const bool movingOnly)
         forAll(cells_[i], k)
         {
             eps[cells_[i][k]] -= fractions_[i][k];
-            force_->primitiveFieldRef()[cells_[i][k]] = Zero;
+        }
+        for (const label c : forceCells_[i])
+        {
+            force_->primitiveFieldRef()[c] = Zero;
         }
         cellMap_->covered
         (
@@ -179,11 +182,69 @@ void Foam::immersedBoundary::mapParticles(const bool movingOnly)
         {
             eps[cells_[i][k]] += fractions_[i][k];
         }
-        forcing_[i].setSize(cells_[i].size());
+        mapForcing(i);
+        forcing_[i].setSize(forceCells_[i].size());
         forcing_[i] = Zero;
     }
     eps = max(eps, scalar(0));
     volumeFraction_->correctBoundaryConditions();
+}
+
+
+void Foam::immersedBoundary::mapForcing(const label i)
+{
+    if (!wallForcing_)
+    {
+        forceCells_[i] = cells_[i];
+        return;
+    }
+
+    const superDEM::ParticleState& ps = dem_.system().particles();
+    const scalarField& V = mesh_.V();
+
+    // Search one layer of cells beyond the bounding sphere: the cells next
+    // to the inside ones are about as large as the covered cells
+    scalar margin = 0;
+    for (const label c : cells_[i])
+    {
+        margin = max(margin, 2*Foam::cbrt(V[c]));
+    }
+    DynamicList<scalar> weights;
+    cellMap_->wallCells
+    (
+        dem_.system().particleShape(i),
+        ps.position[i],
+        dem_.system().rotation(i),
+        margin,
+        forceCells_[i],
+        weights
+    );
+
+    // Inside cells hold U_p (the fully covered rate); a wall cell's rate
+    // nu w grows without bound as its centre nears the surface
+    label nInside = 0;
+    wallRate_[i].setSize(weights.size());
+    forAll(weights, k)
+    {
+        const scalar solidRate =
+            viscousRate_[forceCells_[i][k]]/maxFractionGap_;
+        if (weights[k] < 0)
+        {
+            wallRate_[i][k] = solidRate;
+            ++nInside;
+        }
+        else
+        {
+            wallRate_[i][k] = min(nu_*weights[k], solidRate);
+        }
+    }
+    if (returnReduce(nInside, sumOp<label>()) == 0)
+    {
+        WarningInFunction
+            << "particle " << names_[i] << ": no cell centre lies inside,"
+            << " so the wall forcing does not see it; refine the mesh or use"
+            << " forcing { method fraction; }" << endl;
+    }
 }
 
 
@@ -288,7 +349,18 @@ void Foam::immersedBoundary::moveParticles(const scalar deltaT)
 void Foam::immersedBoundary::readForcing()
 {
     const dictionary fd(dict_().subOrEmptyDict("forcing"));
-    particleInput::checkKeywords(fd, {"scale", "penaltyNumber"});
+    particleInput::checkKeywords(fd, {"method", "scale", "penaltyNumber"});
+    const word method(fd.getOrDefault<word>("method", "fraction"));
+    if (method == "fraction" || method == "wall")
+    {
+        wallForcing_ = (method == "wall");
+    }
+    else
+    {
+        FatalIOErrorInFunction(fd)
+            << "forcing: method '" << method << "': expected fraction or wall"
+            << exit(FatalIOError);
+    }
     const word scale(fd.getOrDefault<word>("scale", "viscous"));
     if (scale == "viscous")
     {
@@ -313,6 +385,12 @@ void Foam::immersedBoundary::readForcing()
     }
     if (!viscousForcing_)
     {
+        if (wallForcing_)
+        {
+            FatalIOErrorInFunction(fd)
+                << "forcing: method wall needs scale viscous"
+                << exit(FatalIOError);
+        }
         diagA_.setSize(mesh_.nCells(), Zero);
         return;
     }
@@ -320,9 +398,18 @@ void Foam::immersedBoundary::readForcing()
     const IOdictionary& transport =
         mesh_.lookupObject<IOdictionary>("transportProperties");
     const dimensionedScalar nu("nu", dimViscosity, transport);
-    viscousRate_ = penaltyNumber_*nu.value()/pow(mesh_.V().field(), 2.0/3.0);
-    Info<< "immersedBoundary: forcing rate " << penaltyNumber_
-        << " nu/h^2 (nu = " << nu.value() << " m2/s)" << nl;
+    nu_ = nu.value();
+    viscousRate_ = penaltyNumber_*nu_/pow(mesh_.V().field(), 2.0/3.0);
+    if (wallForcing_)
+    {
+        Info<< "immersedBoundary: wall forcing (cells with centres inside"
+            << " hold U_p, the next cells nu w, nu = " << nu_ << " m2/s)" << nl;
+    }
+    else
+    {
+        Info<< "immersedBoundary: forcing rate " << penaltyNumber_
+            << " nu/h^2 (nu = " << nu_ << " m2/s)" << nl;
+    }
 }
 
 
@@ -651,7 +738,11 @@ Foam::scalar Foam::immersedBoundary::forcingCoefficient
     const label k
 ) const
 {
-    const label c = cells_[i][k];
+    if (wallForcing_)
+    {
+        return wallRate_[i][k];
+    }
+    const label c = forceCells_[i][k];
     const scalar gap =
         max(1 - volumeFraction_->primitiveField()[c], maxFractionGap_);
     const scalar rate = viscousForcing_ ? viscousRate_[c] : diagA_[c];
@@ -673,6 +764,8 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     names_(),
     dem_(),
     cellMap_(),
+    wallForcing_(false),
+    nu_(0),
     diagA_(),
     viscousForcing_(true),
     penaltyNumber_(28),
@@ -712,6 +805,8 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     const label n = names_.size();
     cells_.setSize(n);
     fractions_.setSize(n);
+    forceCells_.setSize(n);
+    wallRate_.setSize(n);
     forcing_.setSize(n);
     hydroForce_.setSize(n, Zero);
     hydroTorque_.setSize(n, Zero);
@@ -868,9 +963,9 @@ void Foam::immersedBoundary::addForcing(fvVectorMatrix& UEqn)
     vectorField& source = UEqn.source();
     forAll(names_, i)
     {
-        forAll(cells_[i], k)
+        forAll(forceCells_[i], k)
         {
-            const label c = cells_[i][k];
+            const label c = forceCells_[i][k];
             const scalar kappaV = forcingCoefficient(i, k)*V[c];
             diag[c] += kappaV;
             source[c] += kappaV*particleVelocity(i, c);
@@ -896,7 +991,7 @@ void Foam::immersedBoundary::update(const volVectorField& U)
     vectorField& fTotal = force_->primitiveFieldRef();
     forAll(names_, i)
     {
-        for (const label c : cells_[i])
+        for (const label c : forceCells_[i])
         {
             fTotal[c] = Zero;
         }
@@ -905,9 +1000,9 @@ void Foam::immersedBoundary::update(const volVectorField& U)
     {
         const vector X(toFoam(ps.position[i]));
         vector F(Zero), T(Zero);
-        forAll(cells_[i], k)
+        forAll(forceCells_[i], k)
         {
-            const label c = cells_[i][k];
+            const label c = forceCells_[i][k];
             forcing_[i][k] =
                 forcingCoefficient(i, k)*(particleVelocity(i, c) - U[c]);
             fTotal[c] += forcing_[i][k];

@@ -46,6 +46,18 @@ Description
     for the fluid carried inside a moving body and keep density ratios near
     one stable. Fully covered cells use eps = 1 - maxFractionGap.
 
+    forcing { method wall; } replaces the fraction-weighted rate by one
+    without a calibrated constant (particleCellMap::wallCells): cells whose
+    centre lies inside the body hold U_p (the fully covered rate), and a
+    cell outside next to them gets kappa = nu w_c, which makes the viscous
+    stencil exact for a velocity that grows linearly with the distance d
+    from the surface (d from Superquadric::surfaceDistance). The covered
+    fractions still give ibmVolumeFraction and the inner terms. Stokes
+    drag of the cubic array at phi = 0.0626: -1.54 % at D/dx = 8, -0.05 %
+    at 16 (fraction method with beta = 28: -1.30 % at 8); sphere at D/dx
+    = 8: Re = 10 (20/40/20 d) C_D 4.2814 against 4.2855, Re = 100 (5/15/5
+    d) 1.1621 against 1.1661 (Clift-Grace-Weber 4.258, 1.087).
+
     Motion modes: fixed (eps computed once, no DEM), prescribed (given
     velocity and angular velocity), free (libsuperDEM: fluid load, gravity
     and buoyancy, contacts). Particles are replicated on every processor;
@@ -78,7 +90,8 @@ Usage
     }
 
     volumeFraction { maxDepth 2; refineBand 1; }   // (optional)
-    forcing { scale viscous; penaltyNumber 28; }   // (optional) or matrix
+    forcing { method fraction; scale viscous; penaltyNumber 28; } // (optional)
+                                    // method wall: see below; scale matrix
     maxFractionGap  1e-6;           // fully covered: eps = 1 - gap (optional)
 
     steadyState                     // (optional) write and end once steady:
@@ -184,8 +197,21 @@ class immersedBoundary
         List<DynamicList<label>> cells_;
         List<DynamicList<scalar>> fractions_;
 
-        //- Forcing of each particle in its cells [m/s2]
+        //- Cells where each particle forces the fluid (this processor):
+        //  its covered cells, or with the wall method those of
+        //  particleCellMap::wallCells with their rates kappa [1/s]
+        List<DynamicList<label>> forceCells_;
+        List<DynamicList<scalar>> wallRate_;
+
+        //- Forcing of each particle in its forceCells_ [m/s2]
         List<DynamicList<vector>> forcing_;
+
+        //- forcing { method wall; }: the source of particleCellMap::wallCells
+        //  instead of the covered fraction (eq. 2.3-2.5)
+        bool wallForcing_;
+
+        //- Kinematic viscosity [m2/s]
+        scalar nu_;
 
         //- Diagonal of the unforced momentum matrix in covered cells [1/s]
         scalarField diagA_;
@@ -278,6 +304,10 @@ class immersedBoundary
         //- Map every particle (or only the moving ones) onto the mesh
         void mapParticles(const bool movingOnly);
 
+        //- The forcing cells (and wall rates) of particle i after its
+        //  covered cells are known
+        void mapForcing(const label i);
+
         //- Sum of eps*u*V and of eps*(x-X)^u*V for particle i
         void innerMomenta(const volVectorField& U, List<vector>& P, List<vector>& L) const;
 
@@ -331,7 +361,8 @@ class immersedBoundary
         //- Rigid-body velocity of particle i at the centre of cell c
         vector particleVelocity(const label i, const label c) const;
 
-        //- Forcing coefficient kappa of particle i in its k-th cell [1/s]
+        //- Forcing coefficient kappa of particle i in its k-th forcing
+        //  cell [1/s]
         scalar forcingCoefficient(const label i, const label k) const;
 
         //- Disallow copies

@@ -10,6 +10,9 @@ License
 #include "indexedOctree.H"
 #include "treeDataCell.H"
 #include "eigenConversion.H"
+#include "Map.H"
+#include "volFields.H"
+#include "surfaceFields.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -131,6 +134,105 @@ void Foam::particleCellMap::covered
         {
             cells.append(celli);
             fractions.append(eps);
+        }
+    }
+}
+
+
+void Foam::particleCellMap::wallCells
+(
+    const superDEM::Superquadric& shape,
+    const Eigen::Vector3d& X,
+    const Eigen::Matrix3d& R,
+    const scalar margin,
+    DynamicList<label>& cells,
+    DynamicList<scalar>& weights
+) const
+{
+    cells.clear();
+    weights.clear();
+
+    const vectorField& C = mesh_.cellCentres();
+    const auto distance = [&](const point& x)
+    {
+        return shape.surfaceDistance(R.transpose()*(toEigen(x) - X));
+    };
+
+    const scalar r = shape.boundingRadius() + margin;
+    const point centre(X(0), X(1), X(2));
+    const treeBoundBox bb(centre - vector::uniform(r), centre + vector::uniform(r));
+    if (!bb.overlaps(search_.cellTree().bb()))
+    {
+        return;
+    }
+    const labelList candidates(search_.cellTree().findBox(bb));
+
+    // Signed distances of the candidates' centres; cells outside the box
+    // are farther than margin from the surface and count as outside
+    Map<scalar> d(2*candidates.size());
+    for (const label celli : candidates)
+    {
+        d.insert(celli, distance(C[celli]));
+    }
+
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+    const surfaceScalarField& deltaCoeffs = mesh_.nonOrthDeltaCoeffs();
+    const surfaceScalarField& magSf = mesh_.magSf();
+    const scalarField& V = mesh_.V();
+    // Owner-to-neighbour centre vectors of coupled patches, on first use
+    PtrList<vectorField> patchDelta(mesh_.boundary().size());
+
+    for (const label celli : candidates)
+    {
+        const scalar dc = d[celli];
+        if (dc <= 0)
+        {
+            cells.append(celli);
+            weights.append(-1);
+            continue;
+        }
+        scalar w = 0;
+        for (const label facei : mesh_.cells()[celli])
+        {
+            scalar dn = GREAT, coeff = 0;
+            if (mesh_.isInternalFace(facei))
+            {
+                const label other = own[facei] == celli ? nei[facei] : own[facei];
+                const auto iter = d.cfind(other);
+                if (iter.found())
+                {
+                    dn = iter.val();
+                }
+                coeff = magSf[facei]*deltaCoeffs[facei];
+            }
+            else
+            {
+                // Across a processor (or cyclic) boundary: the neighbour's
+                // centre is this centre plus the patch's delta
+                const label patchi = mesh_.boundaryMesh().whichPatch(facei);
+                const fvPatch& fvp = mesh_.boundary()[patchi];
+                if (!fvp.coupled())
+                {
+                    continue;
+                }
+                const label k = facei - fvp.start();
+                if (!patchDelta.set(patchi))
+                {
+                    patchDelta.set(patchi, fvp.delta().ptr());
+                }
+                dn = distance(C[celli] + patchDelta[patchi][k]);
+                coeff = fvp.magSf()[k]*deltaCoeffs.boundaryField()[patchi][k];
+            }
+            if (dn < 0)
+            {
+                w += coeff*(-dn)/dc;
+            }
+        }
+        if (w > 0)
+        {
+            cells.append(celli);
+            weights.append(w/V[celli]);
         }
     }
 }

@@ -97,6 +97,29 @@ public:
             const Eigen::Matrix3d& R
         ) const;
 
+        //- The cells of the wall forcing of the shape (forcing { method
+        //  wall; } of immersedBoundary): every cell whose centre lies inside
+        //  (weight -1) and every cell whose centre lies outside next to one
+        //  (face neighbour, also across processor boundaries) with the
+        //  weight
+        //      w_c = 1/V_c sum_f |S_f| deltaCoeff_f (-d_n/d_c)  [1/m2]
+        //  over its faces f to inside neighbours n, d the signed distance of
+        //  a cell centre to the surface. A source nu w_c (U_p - U) in cell
+        //  c makes the viscous stencil exact for a velocity linear in the
+        //  distance that vanishes (relative to U_p) on the surface: the
+        //  inside neighbours hold U_p at their centres instead of the
+        //  profile's value there. `margin` widens the search around the
+        //  bounding sphere (at least the size of a cell near the surface).
+        void wallCells
+        (
+            const superDEM::Superquadric& shape,
+            const Eigen::Vector3d& X,
+            const Eigen::Matrix3d& R,
+            const scalar margin,
+            DynamicList<label>& cells,
+            DynamicList<scalar>& weights
+        ) const;
+
         //- Controls in use
         const superDEM::VolumeFractionControls& controls() const
         {
