@@ -2,6 +2,7 @@
 Zick & Homsy, serial vs 2 ranks, exact restart."""
 
 import math
+import re
 import shutil
 
 import numpy as np
@@ -155,8 +156,73 @@ def test_wall_forcing_two_ranks_give_serial_forces(wall_results, tmp_path):
     assert stokes_drag_factor(case) == pytest.approx(k_serial, rel=1e-6)
 
 
+@pytest.fixture(scope="module")
+def sharp_results(tmp_path_factory):
+    out = {}
+    for n in (16, 32):
+        case = stokes_case(tmp_path_factory.mktemp(f"sharp{n}"), n, end_time=2.0)
+        with_forcing(case, "method wall; sharpFlux yes;")
+        cases.run(case, "superIbmFoam")
+        out[n] = (case, stokes_drag_factor(case))
+    return out
+
+
+def test_sharp_flux_converges_to_zick_homsy(sharp_results):
+    """The inside cells as a wall for the pressure equation keep the Stokes
+    drag (measured -1.48 % at D/dx = 8, -0.16 % at 16)."""
+    k_ref = zick_homsy(math.pi / 6 / CUBE**3)
+    err = {n: sharp_results[n][1] / k_ref - 1 for n in sharp_results}
+    print("sharp flux, Stokes array K error:", {n / CUBE: e for n, e in err.items()})
+    assert abs(err[16]) < 0.02
+    assert abs(err[32]) < 0.005
+
+
+def _label_list(path):
+    """The labels of an ASCII polyMesh owner/neighbour file."""
+    text = path.read_text()
+    text = text[text.index("}", text.index("FoamFile")) + 1:]
+    text = re.sub(r"//.*", "", text)
+    body = text[text.index("(") + 1: text.rindex(")")]
+    return np.array(body.split(), dtype=int)
+
+
+def _inside_face_flux(case, time, n):
+    """max |phi| over the faces of cells whose centre lies inside the
+    sphere, relative to Uref h^2."""
+    cases.run(case, "postProcess", "-func", "writeCellCentres", "-time", time)
+    centres = read_internal_field(case / time / "C")
+    inside = np.linalg.norm(centres - 1.015, axis=1) < 0.5
+    own = _label_list(case / "constant/polyMesh/owner")
+    nei = _label_list(case / "constant/polyMesh/neighbour")
+    phi = read_internal_field(case / time / "phi")
+    faces = inside[own[:len(nei)]] | inside[nei]
+    h = CUBE / n
+    return inside.sum(), np.abs(phi[:len(nei)][faces]).max() / (1e-3 * h * h)
+
+
+def test_sharp_flux_lets_no_flux_through_the_inside_cells(sharp_results, stokes_results):
+    """With sharpFlux no flux crosses the boundary of the cells whose centre
+    is inside (solver tolerance); the fraction method lets some through."""
+    n_in, sharp = _inside_face_flux(sharp_results[16][0], "2", 16)
+    _, fraction = _inside_face_flux(stokes_results[16][0], "2", 16)
+    print("max face flux of inside cells / (Uref h^2): sharp", sharp, "fraction", fraction)
+    assert n_in > 100
+    assert sharp < 1e-6
+    assert fraction > 100 * sharp
+
+
+def test_sharp_flux_two_ranks_give_serial_forces(sharp_results, tmp_path):
+    _, k_serial = sharp_results[16]
+    case = stokes_case(tmp_path, 16, end_time=2.0)
+    with_forcing(case, "method wall; sharpFlux yes;")
+    cases.run(case, "decomposePar", "-force")
+    cases.run(case, "superIbmFoam", parallel=2)
+    assert stokes_drag_factor(case) == pytest.approx(k_serial, rel=1e-6)
+
+
 @pytest.mark.parametrize("entries, message", [
     ("method sharp;", "expected fraction or wall"),
+    ("sharpFlux yes;", "sharpFlux needs method wall"),
     ("method wall; scale matrix;", "method wall needs scale viscous"),
     ("scale time;", "expected viscous or matrix"),
     ("penaltyNumber -1;", "must be positive"),

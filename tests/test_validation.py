@@ -224,3 +224,18 @@ def test_grid_sequencing_maps_the_coarse_field(tmp_path):
     fine = validation.particle_series(tmp_path / "s-r6", c.particle_name())["Cd"]
     coarse = validation.particle_series(tmp_path / "s-r3", c.particle_name())["Cd"]
     assert fine[0] > 1.2 * fine[4] and fine[4] == pytest.approx(coarse[-1], rel=0.15)
+
+
+def test_richardson_recovers_a_second_order_limit():
+    c = {r: 1.25 + 3.0 / r**2 for r in (4, 8, 16)}     # C(h) = C + k h^2
+    p = validation.observed_order(c[4], c[8], c[16])
+    assert p == pytest.approx(2.0, rel=1e-12)
+    assert validation.richardson(c[8], c[16], 2.0, p) == pytest.approx(1.25, rel=1e-12)
+    # first order: the same limit with p = 1
+    c1 = {r: 1.25 + 0.7 / r for r in (4, 8, 16)}
+    p1 = validation.observed_order(c1[4], c1[8], c1[16])
+    assert p1 == pytest.approx(1.0, rel=1e-12)
+    assert validation.richardson(c1[8], c1[16], 2.0, p1) == pytest.approx(1.25, rel=1e-12)
+    # no order from differences that change sign or grow
+    assert validation.observed_order(1.0, 1.1, 1.05) is None
+    assert validation.observed_order(1.0, 1.1, 1.3) is None

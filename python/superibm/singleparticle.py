@@ -126,6 +126,11 @@ SIMPLE_BELOW_RE = 10.0
 # central differencing for div(phi,U) up to this grid Reynolds number
 # U dx/nu (Re = 100 at D/dx = 8: 12.5), linearUpwind above
 CENTRAL_MAX_CELL_RE = 20.0
+# convection schemes a case may name
+CONVECTION = {"linear": "Gauss linear", "cubic": "Gauss cubic",
+              "linearUpwind": "Gauss linearUpwind grad(U)"}
+# forcing entries of constant/particleProperties by name
+FORCINGS = {"fraction": "", "wall": "forcing { method wall; sharpFlux yes; }"}
 # pseudo time step of the SIMPLE-C iterations, in d/U: a window of W
 # convective times is 10 W iterations
 SIMPLE_STEP = 0.1
@@ -161,7 +166,7 @@ class Case:
                  growth=1.2, convective_times=30.0, max_co=2.0,
                  steady_tolerance=1e-3, steady_window=5.0, algorithm=None,
                  max_viscous_number=1.0, steady_stop=True, initial=None,
-                 precursor=None, extrapolation=None):
+                 precursor=None, extrapolation=None, forcing=None, convection=None):
         if shape not in SHAPES:
             raise ValueError(f"unknown shape {shape}; known: {', '.join(SHAPES)}")
         self.shape, self.re, self.angle = shape, float(re), float(angle)
@@ -198,6 +203,24 @@ class Case:
         if extrapolation and algorithm != "simple":
             raise ValueError("extrapolation is for the SIMPLE path only")
         self.extrapolation = int(extrapolation)
+        # immersed-boundary forcing (immersedBoundary.H): "wall" = forcing {
+        # method wall; sharpFlux yes; } (time marching: Re 100, D/dx 8, 5/15/5
+        # d: C_D 1.1225 against the fraction method's 1.1661, CGW 1.087),
+        # "fraction" = the paper's covered-fraction forcing, which the SIMPLE
+        # path's cases were validated with
+        if forcing is None:
+            forcing = "fraction" if algorithm == "simple" else "wall"
+        if forcing not in FORCINGS:
+            raise ValueError(f"forcing is one of {', '.join(FORCINGS)}")
+        self.forcing = forcing
+        # div(phi,U): "auto" = cubic (time marching) or linear (SIMPLE-C)
+        # up to a grid Reynolds number of CENTRAL_MAX_CELL_RE, linearUpwind
+        # above; or a scheme name of CONVECTION
+        if convection is None:
+            convection = "auto"
+        if convection != "auto" and convection not in CONVECTION:
+            raise ValueError(f"convection is auto or one of {', '.join(CONVECTION)}")
+        self.convection = convection
 
     # derived quantities
     @property
@@ -222,7 +245,8 @@ class Case:
             "shape", "re", "angle", "resolution", "upstream", "downstream",
             "side", "growth", "convective_times", "max_co",
             "steady_tolerance", "steady_window", "algorithm", "max_viscous_number",
-            "steady_stop", "initial", "precursor", "extrapolation")}
+            "steady_stop", "initial", "precursor", "extrapolation", "forcing",
+            "convection")}
 
     def core(self):
         """Half-width of the uniform core in units of d: the body's largest
@@ -260,6 +284,7 @@ class Case:
 // angle of attack {self.angle:g} deg, d = {self.d:.6g} m (volume-equivalent)
 
 rhoFluid        {RHO:g};
+{FORCINGS[self.forcing]}
 
 coefficients
 {{
@@ -361,11 +386,7 @@ relaxationFactors
 
     def fv_schemes(self):
         ddt = "steadyState" if self.algorithm == "simple" else "backward"
-        # central convection where the grid Reynolds number U dx/nu allows
-        # it: linearUpwind's diffusion added 2.7 % to the sphere's C_D at
-        # Re = 100, D/dx = 8
-        div = ("Gauss linear" if self.re / self.resolution <= CENTRAL_MAX_CELL_RE
-               else "Gauss linearUpwind grad(U)")
+        div = CONVECTION[self.convection_scheme()]
         return f"""FoamFile
 {{
     version     2.0;
@@ -387,6 +408,18 @@ laplacianSchemes {{ default Gauss linear corrected; }}
 interpolationSchemes {{ default linear; }}
 snGradSchemes   {{ default corrected; }}
 """
+
+    def convection_scheme(self):
+        """Name (a key of CONVECTION) of the div(phi,U) scheme: central
+        where the grid Reynolds number U dx/nu allows it (linearUpwind's
+        diffusion added 2.7 % to the sphere's C_D at Re = 100, D/dx = 8),
+        with the cubic correction when time marching (Re = 100, D/dx = 8,
+        wall forcing: C_D 1.1059 against linear's 1.1225)."""
+        if self.convection != "auto":
+            return self.convection
+        if self.re / self.resolution > CENTRAL_MAX_CELL_RE:
+            return "linearUpwind"
+        return "linear" if self.algorithm == "simple" else "cubic"
 
     def initialise(self, dest):
         """Initial fields once the mesh is made (blockMesh run in dest)."""
@@ -446,9 +479,11 @@ def _set(path, key, value):
 
 def default_domain(re):
     """Domain size (upstream, downstream, side) in d: the paper's 20/40/20
-    for Re < 2, where the disturbance decays slowly (1/r in Stokes flow);
-    5/15/5 above, measured to change C_D by less than the reported error."""
-    return (20.0, 40.0, 20.0) if re < 2 else (5.0, 15.0, 5.0)
+    for Re < 20, where the disturbance decays slowly (1/r in Stokes flow;
+    at Re = 10, D/dx = 8, 5/15/5 raised C_D by 2.2 %: 4.378 against
+    4.286); 5/15/5 above, measured to change C_D by less than the reported
+    error (Re = 100: 1.1 % against 7.3 %)."""
+    return (20.0, 40.0, 20.0) if re < 20 else (5.0, 15.0, 5.0)
 
 
 def summary(case_dir):

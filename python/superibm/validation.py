@@ -134,8 +134,10 @@ def all_cases(quick=False):
     for re_ in (1, 100):
         for r in GRID_STUDY:
             add("sphere", re_, resolution=r)
-    # domain check at Re = 100, D/dx = 8: the paper's 20/40/20 against 5/15/5
+    # domain checks at D/dx = 8: the paper's 20/40/20 against 5/15/5 (Re =
+    # 100 runs in 5/15/5, Re = 10 in 20/40/20, see default_domain)
     add("sphere", 100, upstream=20, downstream=40, side=20, tag="dom20")
+    add("sphere", 10, upstream=5, downstream=15, side=5, tag="dom5")
     # 2. table 1 bodies, Re 0.3 and 90, phi = 0..90 (fig. 6, 7)
     for shape in ("superellipsoid", "cylinder"):
         for re_ in (0.3, 90):
@@ -168,6 +170,11 @@ def finished(name, case, runs=RUNS):
         stored.setdefault("initial", "uniform")  # runs before the Stokes start
         stored.setdefault("precursor", None)     # runs before grid sequencing
         stored.setdefault("extrapolation", 0)    # and before the extrapolation
+        # runs before the forcing and convection choices: the fraction forcing
+        # and linear convection (linearUpwind above CENTRAL_MAX_CELL_RE),
+        # what "auto" still gives on the SIMPLE path
+        stored.setdefault("forcing", "fraction")
+        stored.setdefault("convection", "auto")
         # the first runs stopped from Python (`monitor`) on the range
         # criterion the solver's steadyState entry took over
         if stored.pop("monitor", None) is not None:
@@ -292,6 +299,39 @@ def row(case, quantity, value, reference, source, tol):
             "tolerance_percent": "" if tol is None else tol, "pass": ok}
 
 
+def richardson(c_coarse, c_fine, ratio, order):
+    """Grid-converged estimate from two grids ratio apart, error ~ h^order."""
+    return c_fine + (c_fine - c_coarse) / (ratio**order - 1)
+
+
+def observed_order(c4, c8, c16):
+    """Order p of C(h) = C + k h^p from three grids halving h, or None when
+    the differences do not shrink monotonically."""
+    d1, d2 = c4 - c8, c8 - c16
+    if d1 * d2 <= 0 or abs(d2) >= abs(d1):
+        return None
+    return math.log2(d1 / d2)
+
+
+def _richardson_rows(re_, get):
+    """The sphere's C_D extrapolated from D/dx = 8 and 16 with the order
+    observed on 4, 8, 16: what the method converges to (the grid error of
+    D/dx = 8 separated from everything else)."""
+    runs = {r_: get("sphere", re_, resolution=r_) for r_ in (4, 8, 16)}
+    if any(rr is None for _, rr in runs.values()):
+        return []
+    c4, c8, c16 = (runs[r_][1]["Cd"] for r_ in (4, 8, 16))
+    p = observed_order(c4, c8, c16)
+    if p is None:
+        return []
+    name = runs[16][0]
+    return [row(name, "observed order of C_D on D/dx 4, 8, 16", p, 2.0,
+                "second-order scheme", None),
+            row(name, f"C_D Richardson-extrapolated from D/dx 8 and 16 (p = {p:.2f})",
+                richardson(c8, c16, 2.0, p), ref.clift_grace_weber(re_),
+                "Clift-Grace-Weber", T["resolved"])]
+
+
 def _body_sphericities(shape, angle):
     kind, size, e1, _ = SHAPES[shape]
     a, _, c = size
@@ -333,6 +373,7 @@ def compare(results):
             rows.append(row(name, "C_D/C_D(finest)", rr["Cd"] / rf["Cd"], 1.0,
                             f"finest grid run, D/dx = {fine:g}",
                             T["resolved"] if r_ >= 8 else None))
+        rows.extend(_richardson_rows(re_, get))
     # Re = 0.1: domain-extrapolated C_D (confinement removed)
     name10, r10 = get("sphere", 0.1, tag="dom10")
     name20, r20 = get("sphere", 0.1)
@@ -343,7 +384,9 @@ def compare(results):
                         ref.clift_grace_weber(0.1), "Clift-Grace-Weber", T["resolved"]))
         rows.append(row(name20, "C_D domain 20/40/20 vs unbounded (1/L)", r20["Cd"],
                         cd_inf, f"extrapolation from {name10} and {name20}", None))
-    # domain check: effect of 5/15/5 against 20/40/20 below the reported error
+    # domain check: the effect of 5/15/5 against 20/40/20 must stay below the
+    # error reported at Re = 100 (which runs in 5/15/5); at Re = 10 it does
+    # not, so Re = 10 runs in 20/40/20 and the row only documents it
     name, big = get("sphere", 100, tag="dom20")
     _, small = get("sphere", 100)
     if big and small:
@@ -351,6 +394,11 @@ def compare(results):
         rows.append(row(case_name("sphere", 100), "C_D domain 5/15/5 vs 20/40/20",
                         small["Cd"], big["Cd"], f"same case in 20/40/20 d ({name}); "
                         "tolerance = reported error vs CGW", round(err, 3)))
+    name, small = get("sphere", 10, tag="dom5")
+    _, big = get("sphere", 10)
+    if big and small:
+        rows.append(row(name, "C_D domain 5/15/5 vs 20/40/20", small["Cd"], big["Cd"],
+                        f"same case in 20/40/20 d ({case_name('sphere', 10)})", None))
 
     # bodies of table 1 and 4
     for name, r in results.items():

@@ -31,6 +31,15 @@ if (pimple.nCorrPISO() <= 1)
     tUEqn.clear();
 }
 
+// superIbmFoam: with forcing { sharpFlux yes; } the inside cells are a wall
+// for the pressure equation (immersedBoundary::constrainFlux)
+tmp<surfaceScalarField> rAtUf;
+if (ibm.sharpFlux())
+{
+    rAtUf = fvc::interpolate(rAtU(), "interpolate(rAtU)");
+    ibm.constrainFlux(phiHbyA, rAtUf.ref(), rAtU());
+}
+
 // Update the pressure BCs to ensure flux consistency
 constrainPressure(p, U, phiHbyA, rAtU(), MRF);
 
@@ -39,7 +48,9 @@ while (pimple.correctNonOrthogonal())
 {
     fvScalarMatrix pEqn
     (
-        fvm::laplacian(rAtU(), p) == fvc::div(phiHbyA)
+        rAtUf.valid()
+      ? fvm::laplacian(rAtUf(), p) == fvc::div(phiHbyA)
+      : fvm::laplacian(rAtU(), p) == fvc::div(phiHbyA)
     );
 
     pEqn.setReference(pRefCell, pRefValue);

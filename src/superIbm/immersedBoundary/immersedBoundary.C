@@ -6,6 +6,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "immersedBoundary.H"
+#include "syncTools.H"
 #include "eigenConversion.H"
 #include "fvc.H"
 #include "unitConversion.H"
@@ -224,6 +225,14 @@ void Foam::immersedBoundary::mapForcing(const label i)
     // nu w grows without bound as its centre nears the surface
     label nInside = 0;
     wallRate_[i].setSize(weights.size());
+    if (sharpFlux_)
+    {
+        for (const label c : insideCells_[i])
+        {
+            insideOf_[c] = -1;
+        }
+    }
+    insideCells_[i].clear();
     forAll(weights, k)
     {
         const scalar solidRate =
@@ -231,11 +240,19 @@ void Foam::immersedBoundary::mapForcing(const label i)
         if (weights[k] < 0)
         {
             wallRate_[i][k] = solidRate;
+            insideCells_[i].append(forceCells_[i][k]);
             ++nInside;
         }
         else
         {
             wallRate_[i][k] = min(nu_*weights[k], solidRate);
+        }
+    }
+    if (sharpFlux_)
+    {
+        for (const label c : insideCells_[i])
+        {
+            insideOf_[c] = i;
         }
     }
     if (returnReduce(nInside, sumOp<label>()) == 0)
@@ -244,6 +261,80 @@ void Foam::immersedBoundary::mapForcing(const label i)
             << "particle " << names_[i] << ": no cell centre lies inside,"
             << " so the wall forcing does not see it; refine the mesh or use"
             << " forcing { method fraction; }" << endl;
+    }
+}
+
+
+void Foam::immersedBoundary::constrainFlux
+(
+    surfaceScalarField& phiHbyA,
+    surfaceScalarField& rAUf,
+    const volScalarField& rAU
+) const
+{
+    if (!sharpFlux_)
+    {
+        return;
+    }
+    const superDEM::ParticleState& ps = dem_.system().particles();
+    const vectorField& Cf = mesh_.Cf();
+    const vectorField& Sf = mesh_.Sf();
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+
+    const auto rigidFlux = [&](const label i, const point& x, const vector& S)
+    {
+        return S & toFoam
+        (
+            superDEM::rigidBodyVelocity
+            (
+                ps.velocity[i], ps.omega[i], ps.position[i], toEigen(x)
+            )
+        );
+    };
+
+    scalarField& phi = phiHbyA.primitiveFieldRef();
+    scalarField& gamma = rAUf.primitiveFieldRef();
+    forAll(nei, facei)
+    {
+        const label i = max(insideOf_[own[facei]], insideOf_[nei[facei]]);
+        if (i < 0)
+        {
+            continue;
+        }
+        phi[facei] = rigidFlux(i, Cf[facei], Sf[facei]);
+        gamma[facei] = min(rAU[own[facei]], rAU[nei[facei]]);
+    }
+
+    // Coupled faces: the neighbour's inside flag and rAU across the boundary
+    labelList nbrInside(mesh_.nBoundaryFaces(), -1);
+    forAll(nbrInside, bFacei)
+    {
+        nbrInside[bFacei] = insideOf_[own[mesh_.nInternalFaces() + bFacei]];
+    }
+    syncTools::swapBoundaryFaceList(mesh_, nbrInside);
+    forAll(mesh_.boundary(), patchi)
+    {
+        const fvPatch& fvp = mesh_.boundary()[patchi];
+        if (!fvp.coupled())
+        {
+            continue;
+        }
+        const scalarField rAUn(rAU.boundaryField()[patchi].patchNeighbourField());
+        const labelUList& faceCells = fvp.faceCells();
+        fvsPatchScalarField& phip = phiHbyA.boundaryFieldRef()[patchi];
+        fvsPatchScalarField& gammap = rAUf.boundaryFieldRef()[patchi];
+        forAll(fvp, k)
+        {
+            const label bFacei = fvp.start() + k - mesh_.nInternalFaces();
+            const label i = max(insideOf_[faceCells[k]], nbrInside[bFacei]);
+            if (i < 0)
+            {
+                continue;
+            }
+            phip[k] = rigidFlux(i, fvp.Cf()[k], fvp.Sf()[k]);
+            gammap[k] = min(rAU[faceCells[k]], rAUn[k]);
+        }
     }
 }
 
@@ -349,7 +440,10 @@ void Foam::immersedBoundary::moveParticles(const scalar deltaT)
 void Foam::immersedBoundary::readForcing()
 {
     const dictionary fd(dict_().subOrEmptyDict("forcing"));
-    particleInput::checkKeywords(fd, {"method", "scale", "penaltyNumber"});
+    particleInput::checkKeywords
+    (
+        fd, {"method", "scale", "penaltyNumber", "sharpFlux"}
+    );
     const word method(fd.getOrDefault<word>("method", "fraction"));
     if (method == "fraction" || method == "wall")
     {
@@ -360,6 +454,17 @@ void Foam::immersedBoundary::readForcing()
         FatalIOErrorInFunction(fd)
             << "forcing: method '" << method << "': expected fraction or wall"
             << exit(FatalIOError);
+    }
+    sharpFlux_ = fd.getOrDefault<bool>("sharpFlux", false);
+    if (sharpFlux_ && !wallForcing_)
+    {
+        FatalIOErrorInFunction(fd)
+            << "forcing: sharpFlux needs method wall"
+            << exit(FatalIOError);
+    }
+    if (sharpFlux_)
+    {
+        insideOf_.setSize(mesh_.nCells(), -1);
     }
     const word scale(fd.getOrDefault<word>("scale", "viscous"));
     if (scale == "viscous")
@@ -766,6 +871,9 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     cellMap_(),
     wallForcing_(false),
     nu_(0),
+    sharpFlux_(false),
+    insideCells_(),
+    insideOf_(),
     diagA_(),
     viscousForcing_(true),
     penaltyNumber_(28),
@@ -807,6 +915,7 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     fractions_.setSize(n);
     forceCells_.setSize(n);
     wallRate_.setSize(n);
+    insideCells_.setSize(n);
     forcing_.setSize(n);
     hydroForce_.setSize(n, Zero);
     hydroTorque_.setSize(n, Zero);

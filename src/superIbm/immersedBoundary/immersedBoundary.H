@@ -213,6 +213,15 @@ class immersedBoundary
         //- Kinematic viscosity [m2/s]
         scalar nu_;
 
+        //- forcing { method wall; sharpFlux yes; } (see constrainFlux)
+        bool sharpFlux_;
+
+        //- Cells whose centre lies inside each particle (wall method)
+        List<DynamicList<label>> insideCells_;
+
+        //- Particle whose inside holds each cell's centre, or -1
+        labelList insideOf_;
+
         //- Diagonal of the unforced momentum matrix in covered cells [1/s]
         scalarField diagA_;
 
@@ -386,6 +395,25 @@ public:
         {
             return names_.size() > 0;
         }
+
+        //- True with forcing { method wall; sharpFlux yes; }
+        bool sharpFlux() const
+        {
+            return sharpFlux_;
+        }
+
+        //- The body as a wall for the pressure equation: on every face
+        //  between a cell whose centre lies inside a particle and any other
+        //  cell the predicted flux is the particle's rigid-body flux U_p.S
+        //  and the face coefficient is the smaller rAU of its two cells (the
+        //  inside cell's, ~1/kappa), so no flux crosses the inside cells'
+        //  boundary and the fluid sees it as a wall
+        void constrainFlux
+        (
+            surfaceScalarField& phiHbyA,
+            surfaceScalarField& rAUf,
+            const volScalarField& rAU
+        ) const;
 
         //- Largest fluid time step the moving particles allow (GREAT if
         //  none): particle Courant number and DEM sub-step count
