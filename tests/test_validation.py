@@ -239,3 +239,20 @@ def test_richardson_recovers_a_second_order_limit():
     # no order from differences that change sign or grow
     assert validation.observed_order(1.0, 1.1, 1.05) is None
     assert validation.observed_order(1.0, 1.1, 1.3) is None
+
+
+def test_grid_study_rows_extrapolate_the_sphere():
+    """compare() on a made-up grid study C_D = 1.09 + 4 h^2: the observed
+    order 2 and the Richardson value 1.09 come out as rows."""
+    results = {}
+    for r in (4, 8, 16):
+        name, case = validation.make("sphere", 100, resolution=r)
+        results[name] = {"name": name, "params": case.params(),
+                         "Cd": 1.09 + 4.0 / r**2, "Cl": 0.0, "Ct": 0.0}
+    rows = validation.compare(results)
+    order = [r for r in rows if r["quantity"].startswith("observed order")]
+    extrapolated = [r for r in rows if r["quantity"].startswith("C_D Richardson")]
+    assert len(order) == 1 and order[0]["value"] == pytest.approx(2.0, rel=1e-9)
+    assert len(extrapolated) == 1
+    assert extrapolated[0]["value"] == pytest.approx(1.09, rel=1e-9)
+    assert extrapolated[0]["case"] == "sphere-Re100-r16"

@@ -329,7 +329,7 @@ def _richardson_rows(re_, get):
                 "second-order scheme", None),
             row(name, f"C_D Richardson-extrapolated from D/dx 8 and 16 (p = {p:.2f})",
                 richardson(c8, c16, 2.0, p), ref.clift_grace_weber(re_),
-                "Clift-Grace-Weber", T["resolved"])]
+                "Clift-Grace-Weber", TOLERANCES["resolved"])]
 
 
 def _body_sphericities(shape, angle):
