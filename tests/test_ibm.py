@@ -255,9 +255,10 @@ def test_two_ranks_give_serial_forces(stokes_results, tmp_path):
     assert k_par == pytest.approx(k_serial, rel=1e-6)
 
 
-def test_restart_continues_exactly(tmp_path):
-    """A prescribed moving sphere (eps recomputed each step): stop at 0.25,
-    restart, and compare with the uninterrupted run."""
+@pytest.mark.parametrize("forcing", ["", "method wall; sharpFlux yes;"], ids=["fraction", "wallSharp"])
+def test_restart_continues_exactly(tmp_path, forcing):
+    """A prescribed moving sphere (eps, and the wall cells, recomputed each
+    step): stop at 0.25, restart, and compare with the uninterrupted run."""
     moving = particles_dict([
         "sphere { shape sphere; diameter 1; material solid; "
         "position (1.015 1.015 1.015); velocity (0 0 0.2); "
@@ -267,6 +268,8 @@ def test_restart_continues_exactly(tmp_path):
         case = stokes_case(tmp_path, 16, end_time=0.5, name=name)
         cases.set_entry(case / "system/controlDict", "writeInterval", 0.25)
         (case / "constant/particleProperties").write_text(moving)
+        if forcing:
+            with_forcing(case, forcing)
         if name == "restarted":
             cases.set_entry(case / "system/controlDict", "endTime", 0.25)
             cases.run(case, "superIbmFoam", log="log.first")
@@ -284,10 +287,13 @@ def test_restart_continues_exactly(tmp_path):
     assert np.abs(ua - ub).max() <= 1e-8 * np.abs(ua).max()
 
 
-def test_momentum_balance_from_written_fields(tmp_path):
+@pytest.mark.parametrize("forcing", ["", "method wall; sharpFlux yes;"], ids=["fraction", "wallSharp"])
+def test_momentum_balance_from_written_fields(tmp_path, forcing):
     """The force the fluid receives (sum of rho f V over the written ibmForce
     field) is minus the force reported on the particle."""
     case = stokes_case(tmp_path, 16, end_time=0.5)
+    if forcing:
+        with_forcing(case, forcing)
     cases.set_entry(case / "system/controlDict", "writeInterval", 0.05)
     cases.run(case, "superIbmFoam")
     series = particle_series(case, "sphere")
