@@ -48,10 +48,7 @@ Eigen::Vector3d HertzMindlin::rollingTorque
     double dt
 )
 {
-    const double w = omegaRel.norm();
-    if (!(muR > 0.0) || !(normalForce > 0.0) || !(w > 0.0)) return Eigen::Vector3d::Zero();
-    const double mag = std::min(muR*rEff*normalForce, iEff*w/dt);
-    return -mag/w*omegaRel;
+    return rollingResistance(muR, rEff, normalForce, omegaRel, iEff, dt);
 }
 
 

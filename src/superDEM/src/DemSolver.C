@@ -24,6 +24,15 @@
 #define SUPERDEM_ALWAYS_INLINE inline
 #endif
 
+// Everything applyContact calls inlined into it (the law kernel, the
+// rolling torque): the general law path without calls, spills and result
+// structs, and the sphere path's own inlining decisions unchanged
+#if defined(__GNUC__)
+#define SUPERDEM_FLATTEN __attribute__((flatten))
+#else
+#define SUPERDEM_FLATTEN
+#endif
+
 namespace superDEM
 {
 
@@ -202,7 +211,7 @@ OrientedBox DemSolver::box(std::size_t i) const
 }
 
 
-void DemSolver::applyContact
+SUPERDEM_FLATTEN void DemSolver::applyContact
 (
     const ContactTask& t,
     bool wallContact,
@@ -240,7 +249,8 @@ void DemSolver::applyContact
     rec.normal = g.normal;
 
     // Law: body A = i, body B = j (or the wall); force returned acts on B
-    const ContactForce f = HertzMindlin::force
+    // (the kernel, not the exported HertzMindlin::force)
+    const ContactForce f = hertzMindlinForce
     (
         prm, g.normal, g.overlap, vJ - vI, rEff, mEff, dt, rec.xi
     );
@@ -271,7 +281,7 @@ void DemSolver::applyRolling
     const Eigen::Vector3d wRel = p.omega[i] - (j >= 0 ? p.omega[j] : Eigen::Vector3d::Zero());
     double iEff = p.mode[i] == MotionMode::Free ? p.inertia[i].minCoeff() : 1e300;
     if (j >= 0 && p.mode[j] == MotionMode::Free) iEff = std::min(iEff, p.inertia[j].minCoeff());
-    const Eigen::Vector3d M = HertzMindlin::rollingTorque
+    const Eigen::Vector3d M = rollingResistance
     (
         prm.rollingFriction, rEff, normalForce, wRel, 0.5*iEff, dt
     );

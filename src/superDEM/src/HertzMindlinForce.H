@@ -1,10 +1,10 @@
-// The Hertz-Mindlin force of HertzMindlin::force (see ContactLaw.H), for
-// the library's own sources only (not installed). Internal linkage, so
-// that the sphere path of DemSolver (its one use there) gets it inlined:
-// a call to the exported HertzMindlin::force cannot be, and costs about 30
-// instructions of spills and result struct per contact. (GCC 12 stops
-// inlining it once a file calls it twice; the generic path therefore
-// keeps calling HertzMindlin::force.)
+// The Hertz-Mindlin force of HertzMindlin::force and the rolling torque of
+// HertzMindlin::rollingTorque (see ContactLaw.H), for the library's own
+// sources only (not installed). Internal linkage, so that the law paths
+// of DemSolver can have them inlined: a call to the exported functions
+// cannot be, and costs about 30 instructions of spills and result struct
+// per contact. (GCC 12 inlines a plain inline function into one caller
+// only; DemSolver::applyContact is flattened to get them as well.)
 
 #ifndef superDEM_HertzMindlinForce_H
 #define superDEM_HertzMindlinForce_H
@@ -74,6 +74,24 @@ inline ContactForce hertzMindlinForce
     out.tangentialForce = Ft;
     out.force = Fn*n + Ft;
     return out;
+}
+
+
+//- The rolling torque -mu_r R* F_n w/|w|, capped at I* |w|/dt
+inline Eigen::Vector3d rollingResistance
+(
+    double muR,
+    double rEff,
+    double normalForce,
+    const Eigen::Vector3d& omegaRel,
+    double iEff,
+    double dt
+)
+{
+    const double w = omegaRel.norm();
+    if (!(muR > 0.0) || !(normalForce > 0.0) || !(w > 0.0)) return Eigen::Vector3d::Zero();
+    const double mag = std::min(muR*rEff*normalForce, iEff*w/dt);
+    return -mag/w*omegaRel;
 }
 
 } // anonymous namespace
