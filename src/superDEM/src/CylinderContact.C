@@ -185,7 +185,20 @@ public:
     //- delta(n) for unit n
     double value(const Eigen::Vector3d& n) const
     {
-        return side(A_, n) + side(B_, n) - n.dot(d_);
+        return depth(A_, B_, d_, n);
+    }
+
+    //- delta(n) of A and B at centre line d = B.centre - A.centre, without
+    //  the set-up of a PairDepth (the same bits as value(n))
+    static double depth
+    (
+        const Cylinder& A,
+        const Cylinder& B,
+        const Eigen::Vector3d& d,
+        const Eigen::Vector3d& n
+    )
+    {
+        return side(A, n) + side(B, n) - n.dot(d);
     }
 
     //- delta(n) and its gradient G (n unit). The value is summed from the
@@ -778,6 +791,27 @@ ContactGeometry cylinderPlane(const BodyPose& P, const PlaneWall& w)
 namespace
 {
 
+//- Last step's normal as a unit vector: as it is when its squared norm
+//  is 1 exactly (normalising would divide by sqrt(1): the same bits)
+inline Eigen::Vector3d unitWarmNormal(const Eigen::Vector3d& n)
+{
+    return n.squaredNorm() == 1.0 ? n : n.normalized();
+}
+
+
+//- The result for a pair separated along c.normal (c.depth < 0)
+inline ContactGeometry separatedGeometry(const Candidate& c, int iterations)
+{
+    ContactGeometry g;
+    g.touching = false;
+    g.normal = c.normal;
+    g.overlap = c.depth;
+    g.iterations = iterations;
+    g.converged = true;
+    return g;
+}
+
+
 //- The pair path; crossingShortcut: skip following a side circle when last
 //  step's crossing is still optimal (off only to test it against the full
 //  warm path)
@@ -791,12 +825,25 @@ ContactGeometry cylinderPair
 )
 {
     const Cylinder A(PA), B(PB);
+
+    // ---- last step's separating axis may still separate (one evaluation;
+    // four of ten candidates of a bed end here, before any other set-up)
+    Candidate warm;
+    warm.normal = Eigen::Vector3d::UnitZ();
+    warm.depth = std::numeric_limits<double>::max();
+    warm.stratum = Stratum::smooth;
+    if (warmNormal)
+    {
+        warm.normal = unitWarmNormal(*warmNormal);
+        warm.depth = PairDepth::depth(A, B, B.centre - A.centre, warm.normal);
+        if (warm.depth < 0.0) return separatedGeometry(warm, 0);
+    }
+
     const PairDepth D(A, B);
     const Eigen::Vector3d& d = D.centreLine();
     const double size = PA.shape->boundingRadius() + PB.shape->boundingRadius();
     const double gradTol = settings.tolerance*size;
 
-    ContactGeometry g;
     Candidate best;
     best.depth = std::numeric_limits<double>::max();
     best.normal = Eigen::Vector3d::UnitZ();
@@ -812,32 +859,7 @@ ContactGeometry cylinderPair
         const double f = D.value(n);
         if (f < best.depth) { best.normal = n; best.depth = f; best.stratum = st; }
     };
-    auto separated = [&]()
-    {
-        g.touching = false;
-        g.normal = best.normal;
-        g.overlap = best.depth;
-        g.iterations = iterations;
-        g.converged = true;
-        return g;
-    };
-
-    // ---- last step's separating axis may still separate (one evaluation)
-    Candidate warm;
-    warm.normal = Eigen::Vector3d::UnitZ();
-    warm.depth = std::numeric_limits<double>::max();
-    warm.stratum = Stratum::smooth;
-    if (warmNormal)
-    {
-        warm.normal = warmNormal->normalized();
-        warm.depth = D.value(warm.normal);
-        if (warm.depth < 0.0)
-        {
-            best.normal = warm.normal;
-            best.depth = warm.depth;
-            return separated();
-        }
-    }
+    auto separated = [&]() { return separatedGeometry(best, iterations); };
 
     // ---- (i) faces, crossed sides, the centre line (cheap, closed form:
     // a stale warm start cannot hide a face or crossed-side contact)
@@ -979,6 +1001,7 @@ ContactGeometry cylinderPair
     }
 
     // ---- (iii) rim against rim: smooth minimum
+    ContactGeometry g;
     g.converged = true;
     if (!done)
     {
