@@ -2,6 +2,7 @@
 
 #include "superDEM/DemSolver.H"
 #include "superDEM/Integrator.H"
+#include "IntegratorKernels.H"
 #include "HertzMindlinForce.H"
 
 #include <algorithm>
@@ -846,8 +847,9 @@ void DemSolver::advance(double dt, int nSubSteps)
                 {
                     R = system_.rotation(i);
                 }
-                Integrator::kick(p, i, force(i), torque(i), 0.5*dt, R);
-                Integrator::drift(p, i, dt, R);
+                // (the kernels, inlined: no call per particle)
+                kickWithRotation(p, i, force(i), torque(i), 0.5*dt, R);
+                driftWith(p, i, dt, R);
                 rotOrientation_[i] = p.orientation[i];
             }
             rotationsCurrent_ = true;
@@ -876,7 +878,7 @@ void DemSolver::advance(double dt, int nSubSteps)
             const std::size_t i = static_cast<std::size_t>(k);
             if (haveRotations)
             {
-                Integrator::kick(p, i, force(i), torque(i), 0.5*dt, rot_[i]);
+                kickWithRotation(p, i, force(i), torque(i), 0.5*dt, rot_[i]);
             }
             else if (isotropic_[i])
             {

@@ -2,56 +2,13 @@
 // (see Integrator.H)
 
 #include "superDEM/Integrator.H"
+#include "IntegratorKernels.H"
 
 #include <cmath>
 
 namespace superDEM
 {
 
-namespace
-{
-
-//- The kick; R evaluated only for a free anisotropic body (rotation(): a
-//  callable returning rotationMatrix(p.orientation[i]))
-template<class Rotation>
-inline void kickWith
-(
-    ParticleState& p,
-    std::size_t i,
-    const Eigen::Vector3d& F,
-    const Eigen::Vector3d& T,
-    double h,
-    const Rotation& rotation
-)
-{
-    switch (p.mode[i])
-    {
-        case MotionMode::Fixed:
-            p.velocity[i].setZero();
-            p.omega[i].setZero();
-            return;
-        case MotionMode::Prescribed:
-            p.velocity[i] = p.prescribedVelocity[i];
-            p.omega[i] = p.prescribedOmega[i];
-            return;
-        case MotionMode::Free:
-            break;
-    }
-    if (Integrator::isotropic(p.inertia[i]))
-    {
-        // Isotropic (spheres): the same in every frame
-        Integrator::kickIsotropic(p, i, F, T, h);
-        return;
-    }
-    p.velocity[i] += (h/p.mass[i])*F;
-    // Angular momentum kick in the body frame: I dw_b = h R^T T
-    const Eigen::Matrix3d& R = rotation();
-    Eigen::Vector3d wb = R.transpose()*p.omega[i];
-    wb += (h*(R.transpose()*T)).cwiseQuotient(p.inertia[i]);
-    p.omega[i] = R*wb;
-}
-
-} // anonymous namespace
 
 
 void Integrator::kick
@@ -114,34 +71,7 @@ int Integrator::freeRotation
     Eigen::Matrix3d& R
 )
 {
-    if (isotropic(I))
-    {
-        q = turned(q, dt*omegaWorld);
-        R = rotationMatrix(q);
-        return 0;
-    }
-    const Eigen::Vector3d pi0 = I.cwiseProduct(R.transpose()*omegaWorld);
-    const double scale = pi0.norm();
-    if (scale == 0.0) return 0;
-
-    // Implicit midpoint: pi1 = pi0 + dt * pim x (I^-1 pim), pim = (pi0+pi1)/2
-    Eigen::Vector3d pi1 = pi0 + dt*pi0.cross(pi0.cwiseQuotient(I));
-    int it = 0;
-    for (; it < 100; ++it)
-    {
-        const Eigen::Vector3d pim = 0.5*(pi0 + pi1);
-        const Eigen::Vector3d next = pi0 + dt*pim.cross(pim.cwiseQuotient(I));
-        const double change = (next - pi1).norm();
-        pi1 = next;
-        if (change <= 1e-16*scale) break;
-    }
-    const Eigen::Vector3d wm = (0.5*(pi0 + pi1)).cwiseQuotient(I);
-
-    // Body-frame increment: q1 = q0 * exp(dt wm / 2)
-    q = (q*rotationQuaternion(dt*wm)).normalized();
-    R = rotationMatrix(q);
-    omegaWorld = R*pi1.cwiseQuotient(I);
-    return it + 1;
+    return freeRotationWith(q, omegaWorld, I, dt, R);
 }
 
 
@@ -167,14 +97,7 @@ void Integrator::drift(ParticleState& p, std::size_t i, double dt)
 
 void Integrator::drift(ParticleState& p, std::size_t i, double dt, Eigen::Matrix3d& R)
 {
-    if (p.mode[i] != MotionMode::Free)
-    {
-        drift(p, i, dt);
-        R = rotationMatrix(p.orientation[i]);
-        return;
-    }
-    p.position[i] += dt*p.velocity[i];
-    freeRotation(p.orientation[i], p.omega[i], p.inertia[i], dt, R);
+    driftWith(p, i, dt, R);
 }
 
 } // End namespace superDEM
