@@ -225,9 +225,14 @@ SUPERDEM_FLATTEN void DemSolver::applyContact
     const long j = wallContact ? -1 : static_cast<long>(t.j);
     const ContactGeometry& g = t.geometry;
 
+    // (equal bodies: the law parameters, R* and m* of every particle pair
+    // made once per evaluation; a pair never set goes to lawParameters,
+    // which throws)
+    const bool equalPair = j >= 0 && equalLaw_ && !std::isnan(equalLaw_->youngsModulus);
     const int matI = p.material[i];
-    const int matJ = (j >= 0) ? p.material[j] : system_.walls()[t.j].material;
-    const HertzMindlinParameters& prm = lawParameters(matI, matJ);
+    const HertzMindlinParameters& prm = equalPair
+      ? *equalLaw_
+      : lawParameters(matI, j >= 0 ? p.material[j] : system_.walls()[t.j].material);
 
     const Eigen::Vector3d rI = g.point - p.position[i];
     const Eigen::Vector3d vI = p.velocity[i] + p.omega[i].cross(rI);
@@ -239,8 +244,8 @@ SUPERDEM_FLATTEN void DemSolver::applyContact
     {
         rJ = g.point - p.position[j];
         vJ = p.velocity[j] + p.omega[j].cross(rJ);
-        rEff = effectiveRadius(rEff, radiusCache_[j]);
-        mEff = effectiveMass(mEff, massCache_[j]);
+        rEff = equalPair ? equalREff_ : effectiveRadius(rEff, radiusCache_[j]);
+        mEff = equalPair ? equalMEff_ : effectiveMass(mEff, massCache_[j]);
     }
     if (!(mEff > 0.0)) return;   // two bodies of infinite mass
 
@@ -573,7 +578,9 @@ void DemSolver::computeForces(double dt)
          && massCache_[i] == massCache_[0] && p.material[i] == p.material[0];
     }
     equalSpheres_ = allEqual && !anyNonSphere;
-    if (equalSpheres_)
+    // (equal bodies of any shape: equalLaw_ set, for applyContact too)
+    equalLaw_ = nullptr;
+    if (allEqual)
     {
         equalREff_ = effectiveRadius(radiusCache_[0], radiusCache_[0]);
         equalMEff_ = effectiveMass(massCache_[0], massCache_[0]);

@@ -365,8 +365,10 @@ private:
     void sphereLaw(const SphereContact& c, ContactRecord& rec, double dt);
 
     //- True when all particles are spheres of one radius, mass and
-    //  material (this evaluation); then every sphere pair has these law
-    //  parameters (in lawCache_), R* and m*
+    //  material (this evaluation). All particles of one contact radius,
+    //  mass and material, of any shape: equalLaw_ is set (else null), and
+    //  every particle pair has these law parameters (in lawCache_), R* and
+    //  m*
     bool equalSpheres_ = false;
     const HertzMindlinParameters* equalLaw_ = nullptr;
     double equalREff_ = 0.0;
