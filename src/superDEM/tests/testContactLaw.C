@@ -468,3 +468,66 @@ TEST(ContactLaw, CoincidentSpheresPushAlongZ)
     EXPECT_EQ(p.force[1].head<2>().norm(), 0.0);
     EXPECT_EQ((p.force[0] + p.force[1]).norm(), 0.0);
 }
+
+
+// All particles of one contact radius, mass and material (of any shape):
+// DemSolver takes the law parameters, R* and m* of every particle pair made
+// once per evaluation. The same bits as the general path, which a far-away
+// particle of another mass switches back on.
+TEST(ContactLaw, EqualBodiesMatchGeneralPath)
+{
+    auto run = [](bool addOdd, unsigned seed, std::size_t& contacts)
+    {
+        DemSolver dem;
+        ParticleSystem& ps = dem.system();
+        const int cyl = ps.addShape(Superquadric(3.05e-3, 3.05e-3, 3.1e-3, 1e-4, 1.0));
+        const int m = ps.materials().addMaterial(Material(708.5, 1e7, 0.3));
+        ps.materials().setPair(m, m, 0.5, 0.4, 0.05);
+        std::mt19937_64 gen(seed);
+        std::normal_distribution<double> N(0.0, 1.0);
+        // a cluster of 8 cylinders, close enough to touch in places
+        for (int k = 0; k < 8; ++k)
+        {
+            const Eigen::Quaterniond q(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized());
+            const Eigen::Vector3d x(5.5e-3*(k % 2), 5.5e-3*((k/2) % 2), 5.5e-3*(k/4));
+            ps.addParticle
+            (
+                cyl, m, x + 3e-4*Eigen::Vector3d(N(gen), N(gen), N(gen)), q,
+                0.1*Eigen::Vector3d(N(gen), N(gen), N(gen)), 10.0*Eigen::Vector3d(N(gen), N(gen), N(gen))
+            );
+        }
+        if (addOdd)
+        {
+            const int heavy = ps.materials().addMaterial(Material(2000.0, 1e7, 0.3));
+            ps.materials().setPair(heavy, heavy, 0.5, 0.4, 0.05);
+            ps.materials().setPair(m, heavy, 0.5, 0.4, 0.05);
+            ps.addParticle(cyl, heavy, Eigen::Vector3d(1.0, 1.0, 1.0), Eigen::Quaterniond::Identity());
+        }
+        dem.setGravity(Eigen::Vector3d(0, 0, -9.81));
+        contacts = 0;
+        for (int s = 0; s < 20; ++s)
+        {
+            dem.advance(1e-5, 1);
+            contacts += dem.statistics().particleContacts;
+        }
+        return dem.system().particles();
+    };
+    std::size_t total = 0;
+    for (unsigned seed = 1; seed <= 20; ++seed)
+    {
+        std::size_t cEqual = 0, cGeneral = 0;
+        const ParticleState a = run(false, seed, cEqual);
+        const ParticleState b = run(true, seed, cGeneral);
+        ASSERT_EQ(cEqual, cGeneral) << seed;
+        total += cEqual;
+        for (std::size_t i = 0; i < a.size(); ++i)
+        {
+            EXPECT_EQ(a.position[i], b.position[i]) << seed << ' ' << i;
+            EXPECT_EQ(a.velocity[i], b.velocity[i]) << seed << ' ' << i;
+            EXPECT_EQ(a.omega[i], b.omega[i]) << seed << ' ' << i;
+            EXPECT_EQ(a.orientation[i].coeffs(), b.orientation[i].coeffs()) << seed << ' ' << i;
+        }
+    }
+    std::printf("equal bodies against the general path: %zu contact evaluations\n", total);
+    EXPECT_GT(total, 100u);
+}

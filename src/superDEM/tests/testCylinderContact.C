@@ -662,3 +662,54 @@ TEST(CylinderContact, FollowedCrossingMatchesFullWarmPath)
     std::printf("followed crossings: %d warm starts compared, %d took the shortcut\n", compared, skipped);
     EXPECT_GE(skipped, 500);
 }
+
+
+// The warm separating-axis exit (before the rest of the pair set-up) and a
+// warm normal of squared norm 1 taken as it is: the separated result is the
+// depth along the warm normal, and a warm normal off unit length by
+// round-off gives the same result to round-off
+TEST(CylinderContact, WarmSeparatedExitMatchesDepthAlongWarmNormal)
+{
+    const Superquadric cyl = bedCylinder();
+    std::mt19937_64 gen(31);
+    std::normal_distribution<double> N(0.0, 1.0);
+    int separated = 0, asIs = 0;
+    for (int k = 0; k < 2000; ++k)
+    {
+        const Matrix3d RA = Eigen::Quaterniond(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized()).toRotationMatrix();
+        const Matrix3d RB = Eigen::Quaterniond(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized()).toRotationMatrix();
+        const Vector3d xB = (1.6 + 1.6*std::abs(N(gen)))*r*Vector3d(N(gen), N(gen), N(gen)).normalized();
+        const BodyPose A(cyl, Vector3d::Zero(), RA);
+        const BodyPose B(cyl, xB, RB);
+        // last step's normal: the cold result, tilted by up to ~0.05 rad
+        const ContactGeometry cold = cylinderCylinder(A, B);
+        const Vector3d warm = (cold.normal + 0.05*Vector3d(N(gen), N(gen), N(gen))).normalized();
+        if (warm.squaredNorm() == 1.0) ++asIs;
+        const ContactGeometry g = cylinderCylinder(A, B, &warm);
+        // off unit length by a few ulp: normalised inside
+        const Vector3d offUnit = (1.0 + 4e-16)*warm;
+        const ContactGeometry h = cylinderCylinder(A, B, &offUnit);
+        ASSERT_EQ(g.touching, h.touching) << k;
+        EXPECT_NEAR(g.overlap, h.overlap, 1e-14*r) << k;
+        EXPECT_NEAR((g.normal - h.normal).norm(), 0.0, 1e-12) << k;
+        EXPECT_NEAR((g.point - h.point).norm(), 0.0, 1e-10*r) << k;
+        const double along = depthAlong(A, B, warm.normalized());
+        if (along < 0.0)
+        {
+            // separated along the warm normal: that is the result, at once
+            ++separated;
+            EXPECT_FALSE(cold.touching) << k;
+            EXPECT_FALSE(g.touching) << k;
+            EXPECT_EQ(g.iterations, 0) << k;
+            EXPECT_NEAR(g.overlap, along, 1e-15*r) << k;
+            EXPECT_NEAR((g.normal - warm.normalized()).norm(), 0.0, 1e-16) << k;
+        }
+        else if (g.touching)
+        {
+            // not separated there: the full path, which the cold start agrees with
+            EXPECT_NEAR(g.overlap, cold.overlap, 1e-12*r) << k;
+        }
+    }
+    std::printf("warm separated exits: %d of 2000 (%d warm normals of squared norm 1)\n", separated, asIs);
+    EXPECT_GE(separated, 200);
+}

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 using namespace superDEM;
 using Eigen::Vector3d;
@@ -211,5 +212,55 @@ TEST(Integrator, RotationOverloadsGiveTheSameBits)
         EXPECT_EQ(plain.velocity[i], reuse.velocity[i]) << i;
         EXPECT_EQ(plain.omega[i], reuse.omega[i]) << i;
         EXPECT_EQ(plain.orientation[i].coeffs(), reuse.orientation[i].coeffs()) << i;
+    }
+}
+
+
+// DemSolver::advance runs the inlined kick/drift kernels
+// (IntegratorKernels.H): the same bits as the exported Integrator
+// functions, for free anisotropic bodies without contacts
+TEST(Integrator, AdvanceMatchesExportedKernels)
+{
+    DemSolver dem;
+    ParticleSystem& ps = dem.system();
+    const int rod = ps.addShape(Superquadric(3.05e-3, 3.05e-3, 3.1e-3, 1e-4, 1.0));
+    const int box = ps.addShape(Superquadric(0.01, 0.02, 0.03, 0.5, 0.8));
+    const int m = ps.materials().addMaterial(Material(1000.0, 1e7, 0.3));
+    ps.materials().setPair(m, m, 0.5, 0.4);
+    std::mt19937_64 gen(5);
+    std::normal_distribution<double> N(0.0, 1.0);
+    for (int k = 0; k < 10; ++k)
+    {
+        const Eigen::Quaterniond q(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized());
+        ps.addParticle
+        (
+            k % 2 ? rod : box, m, Vector3d(0.2*k, 0, 0), q,
+            Vector3d(N(gen), N(gen), N(gen)), 10.0*Vector3d(N(gen), N(gen), N(gen))
+        );
+    }
+    const Vector3d g(0, 0, -9.81);
+    dem.setGravity(g);
+    ParticleState plain = ps.particles();
+    const double dt = 1e-4;
+    for (int s = 0; s < 50; ++s)
+    {
+        dem.advance(dt, 1);
+        for (std::size_t i = 0; i < plain.size(); ++i)
+        {
+            // the total load as DemSolver makes it (no contacts)
+            const Vector3d F = Vector3d::Zero() + Vector3d::Zero() + (plain.mass[i] - 0.0)*g;
+            const Vector3d T = Vector3d::Zero();
+            Integrator::kick(plain, i, F, T, 0.5*dt);
+            Integrator::drift(plain, i, dt);
+            Integrator::kick(plain, i, F, T, 0.5*dt);
+        }
+    }
+    const ParticleState& p = dem.system().particles();
+    for (std::size_t i = 0; i < plain.size(); ++i)
+    {
+        EXPECT_EQ(plain.position[i], p.position[i]) << i;
+        EXPECT_EQ(plain.velocity[i], p.velocity[i]) << i;
+        EXPECT_EQ(plain.omega[i], p.omega[i]) << i;
+        EXPECT_EQ(plain.orientation[i].coeffs(), p.orientation[i].coeffs()) << i;
     }
 }
