@@ -446,38 +446,43 @@ void DemSolver::detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& r
     if (si.isSphere() && sj.isSphere()) return;
     // Exact cylinder pairs skip the box test: last step's separating axis
     // (one closed-form evaluation) rejects a separated pair faster
-    const bool exactPair = narrow_.exactCylinders && si.isCylinder() && sj.isCylinder();
-    if (exactPair)
+    if (narrow_.exactCylinders && si.isCylinder() && sj.isCylinder())
     {
-        t.hint = -1;
-        t.axis = -1;
+        detectCylinderPair(t);
+        return;
     }
-    else
-    {
-        OrientedBox bi, bj;
-        bi.centre = p.position[i];
-        bi.axes = rot[i];
-        bi.halfExtents = si.halfExtents();
-        bj.centre = p.position[j];
-        bj.axes = rot[j];
-        bj.halfExtents = sj.halfExtents();
-        t.hint = broad_.lastAxis(t.key);
-        t.axis = separatingAxis(bi, bj, t.hint);
-        if (t.axis >= 0) return;
-    }
+    OrientedBox bi, bj;
+    bi.centre = p.position[i];
+    bi.axes = rot[i];
+    bi.halfExtents = si.halfExtents();
+    bj.centre = p.position[j];
+    bj.axes = rot[j];
+    bj.halfExtents = sj.halfExtents();
+    t.hint = broad_.lastAxis(t.key);
+    t.axis = separatingAxis(bi, bj, t.hint);
+    if (t.axis >= 0) return;
+    t.geometry = bodyBody(poses_[i], poses_[j], warmNormal(t), narrow_);
+    t.narrow = true;
+}
+
+
+void DemSolver::detectCylinderPair(ContactTask& t) const
+{
+    t.hint = -1;
+    t.axis = -1;
+    // (straight to the cylinder path: bodyBody's frame is the generic
+    // iteration's)
+    t.geometry = cylinderCylinder(poses_[t.i], poses_[t.j], warmNormal(t), narrow_);
+    t.narrow = true;
+}
+
+
+const Eigen::Vector3d* DemSolver::warmNormal(const ContactTask& t) const
+{
     // The history is only read here; it changes in the serial pass
     // (a zero normal: the record was a sphere pair's until a shape changed)
     const ContactRecord& found = pairHistory_.recs[t.index];
-    const Eigen::Vector3d* warm =
-        live(found) && !found.normal.isZero(0.0) ? &found.normal : nullptr;
-    const BodyPose& A = poses_[i];
-    const BodyPose& B = poses_[j];
-    // (cylinder pairs straight to their path: bodyBody's frame is the
-    // generic iteration's)
-    t.geometry = exactPair
-      ? cylinderCylinder(A, B, warm, narrow_)
-      : bodyBody(A, B, warm, narrow_);
-    t.narrow = true;
+    return live(found) && !found.normal.isZero(0.0) ? &found.normal : nullptr;
 }
 
 
@@ -622,9 +627,16 @@ void DemSolver::computeForces(double dt)
 
     // Spheres (closed-form geometry and the law in one pass, no task)
     const bool allSpheres = !anyNonSphere;
+    // (and exact cylinders: pairs straight to detectCylinderPair, no shape
+    // lookups per pair)
+    bool allCylinders = anyNonSphere && narrow_.exactCylinders;
+    for (std::size_t s = 0; s < system_.nShapes() && allCylinders; ++s)
+    {
+        allCylinders = system_.shape(static_cast<int>(s)).isCylinder();
+    }
     auto isSphere = [&](std::size_t i)
     {
-        return allSpheres || system_.particleShape(i).isSphere();
+        return allSpheres || (!allCylinders && system_.particleShape(i).isSphere());
     };
 
     // ---- the serial part of a pair task: OBB cache, history, law, sums
@@ -643,7 +655,8 @@ void DemSolver::computeForces(double dt)
         const Superquadric& si = system_.particleShape(i);
         const Superquadric& sj = system_.particleShape(j);
         ++stats_.candidatePairs;
-        broad_.remember(t.key, t.hint, t.axis);
+        // (nothing to remember without a separating box axis)
+        if (t.axis >= 0) broad_.remember(t.key, t.hint, t.axis);
         if (!t.narrow)
         {
             ++stats_.obbRejected;
@@ -728,7 +741,8 @@ void DemSolver::computeForces(double dt)
         else
         {
             ContactTask t = makeTask(k, i, j, pairKey(i, j));
-            detectPair(t, rot_);
+            if (allCylinders) detectCylinderPair(t);
+            else detectPair(t, rot_);
             finishPair(t);
         }
     };

@@ -293,6 +293,12 @@ private:
     //  history and the OBB cache, writes only the task)
     void detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& rot) const;
 
+    //- detectPair for a pair of exact cylinders (no box test)
+    void detectCylinderPair(ContactTask& t) const;
+
+    //- Last step's normal of pair task t for a warm start (null: none)
+    const Eigen::Vector3d* warmNormal(const ContactTask& t) const;
+
     //- Detection of one wall task (thread-safe)
     void detectWall(ContactTask& t) const;
 
