@@ -9,6 +9,7 @@
 #define superDEM_IntegratorKernels_H
 
 #include "superDEM/Integrator.H"
+#include "RotationMatrix.H"
 
 #include <cmath>
 
@@ -119,7 +120,7 @@ SUPERDEM_INTEGRATOR_INLINE int freeRotationWith
 
     // Body-frame increment: q1 = q0 * exp(dt wm / 2)
     q = (q*Integrator::rotationQuaternion(dt*wm)).normalized();
-    R = rotationMatrix(q);
+    R = rotationMatrixOf(q);
     omegaWorld = R*pi1.cwiseQuotient(I);
     return it + 1;
 }

@@ -1,6 +1,7 @@
 // Particle data containers (see ParticleSystem.H)
 
 #include "superDEM/ParticleSystem.H"
+#include "RotationMatrix.H"
 
 #include <cmath>
 #include <sstream>
@@ -80,13 +81,7 @@ std::vector<PlaneWall> boxWalls
 
 Eigen::Matrix3d rotationMatrix(const Eigen::Quaterniond& qIn)
 {
-    const Eigen::Quaterniond q = qIn.normalized();
-    const double q0 = q.w(), q1 = q.x(), q2 = q.y(), q3 = q.z();
-    Eigen::Matrix3d Q;
-    Q << 1.0 - 2.0*(q2*q2 + q3*q3), 2.0*(q1*q2 - q0*q3), 2.0*(q0*q2 + q1*q3),
-         2.0*(q0*q3 + q1*q2), 1.0 - 2.0*(q1*q1 + q3*q3), 2.0*(-q0*q1 + q2*q3),
-         2.0*(-q0*q2 + q1*q3), 2.0*(q0*q1 + q2*q3), 1.0 - 2.0*(q1*q1 + q2*q2);
-    return Q;
+    return rotationMatrixOf(qIn);
 }
 
 
