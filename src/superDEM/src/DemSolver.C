@@ -9,8 +9,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <new>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -23,6 +25,11 @@
 #define SUPERDEM_ALWAYS_INLINE __attribute__((always_inline)) inline
 #else
 #define SUPERDEM_ALWAYS_INLINE inline
+#endif
+#if defined(__GNUC__)
+#define SUPERDEM_NOINLINE __attribute__((noinline))
+#else
+#define SUPERDEM_NOINLINE
 #endif
 
 // Everything applyContact calls inlined into it (the law kernel, the
@@ -55,6 +62,17 @@ inline double massForContact(const ParticleState& p, std::size_t i)
 inline Eigen::Vector3d centreLineNormal(const Eigen::Vector3d& d, double dist)
 {
     return dist > 0.0 ? Eigen::Vector3d(d/dist) : Eigen::Vector3d::UnitZ();
+}
+
+//- slot = make(), with the result built in slot itself: make() (a
+//  narrow-phase call) returns it by value, and an assignment would take it
+//  through a temporary and a copy (about 17 instructions per pair).
+//  ContactGeometry is trivially destructible, so its storage is reused.
+template<class Make>
+inline void buildInPlace(ContactGeometry& slot, const Make& make)
+{
+    static_assert(std::is_trivially_destructible<ContactGeometry>::value, "storage reuse");
+    ::new (static_cast<void*>(&slot)) ContactGeometry(make());
 }
 
 } // anonymous namespace
@@ -466,13 +484,19 @@ void DemSolver::detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& r
 }
 
 
-void DemSolver::detectCylinderPair(ContactTask& t) const
+// (out of line: inlined, it changed the register use of the sphere loops
+// in computeForces, 6 instructions more per sphere step)
+SUPERDEM_NOINLINE void DemSolver::detectCylinderPair(ContactTask& t) const
 {
     t.hint = -1;
     t.axis = -1;
     // (straight to the cylinder path: bodyBody's frame is the generic
     // iteration's)
-    t.geometry = cylinderCylinder(poses_[t.i], poses_[t.j], warmNormal(t), narrow_);
+    buildInPlace
+    (
+        t.geometry,
+        [&] { return cylinderCylinder(poses_[t.i], poses_[t.j], warmNormal(t), narrow_); }
+    );
     t.narrow = true;
 }
 
@@ -486,11 +510,15 @@ const Eigen::Vector3d* DemSolver::warmNormal(const ContactTask& t) const
 }
 
 
-void DemSolver::detectWall(ContactTask& t) const
+// (out of line, as detectCylinderPair)
+SUPERDEM_NOINLINE void DemSolver::detectWall(ContactTask& t) const
 {
     // Spheres: sphereWallContact in the serial pass
     if (system_.particleShape(t.i).isSphere()) return;
-    t.geometry = bodyPlane(poses_[t.i], system_.walls()[t.j], narrow_);
+    buildInPlace
+    (
+        t.geometry, [&] { return bodyPlane(poses_[t.i], system_.walls()[t.j], narrow_); }
+    );
 }
 
 
