@@ -868,28 +868,25 @@ ContactGeometry cylinderPair
     const Eigen::Vector3d cross = A.axis.cross(B.axis);
     const double sinAB = cross.norm(), cosAB = std::abs(A.axis.dot(B.axis));
     const bool parallel = sinAB <= kinkTolerance;
-    auto take = [&](const Eigen::Vector3d& n, double f, Stratum st)
+    // (axis oriented along d, as the normal points from A to B: only
+    // made for a candidate that is taken)
+    auto take = [&](const Eigen::Vector3d& axis, double axisDotD, double f, Stratum st)
     {
-        if (f < best.depth) { best.normal = n; best.depth = f; best.stratum = st; }
+        if (f < best.depth)
+        {
+            best.normal = axisDotD < 0.0 ? Eigen::Vector3d(-axis) : axis;
+            best.depth = f;
+            best.stratum = st;
+        }
     };
     const double ud = A.axis.dot(d), vd = B.axis.dot(d);
-    take
-    (
-        ud < 0.0 ? Eigen::Vector3d(-A.axis) : A.axis,
-        A.halfLength + B.halfLength*cosAB + B.radius*sinAB - std::abs(ud),
-        Stratum::faceA
-    );
-    take
-    (
-        vd < 0.0 ? Eigen::Vector3d(-B.axis) : B.axis,
-        B.halfLength + A.halfLength*cosAB + A.radius*sinAB - std::abs(vd),
-        Stratum::faceB
-    );
+    take(A.axis, ud, A.halfLength + B.halfLength*cosAB + B.radius*sinAB - std::abs(ud), Stratum::faceA);
+    take(B.axis, vd, B.halfLength + A.halfLength*cosAB + A.radius*sinAB - std::abs(vd), Stratum::faceB);
     if (!parallel)
     {
         const Eigen::Vector3d w = cross/sinAB;
         const double wd = w.dot(d);
-        take(wd < 0.0 ? Eigen::Vector3d(-w) : w, A.radius + B.radius - std::abs(wd), Stratum::cross);
+        take(w, wd, A.radius + B.radius - std::abs(wd), Stratum::cross);
     }
     // the centre line projected on the side circles (exact for parallel
     // sides) and the centre line itself: for a new contact here, after a
