@@ -131,3 +131,59 @@ TEST(Threads, SameBitsWithOneAndTwoThreadsSpheresOnly)
     EXPECT_GT(seenA, 5000u);
     std::printf("sphere pour: %zu contact-steps\n", seenA);
 }
+
+
+// A bed of exact cylinders only: one thread takes the pairs straight to
+// DemSolver::detectCylinderPair (no shape lookups) and builds the results
+// in the tasks; two threads queue them through detectPair; an unused
+// sphere shape in the system switches the one-thread fast dispatch off.
+// All three give the same bits.
+TEST(Threads, CylinderBedFastDispatchMatchesGeneralPaths)
+{
+    auto cylinderPour = [](int threads, bool extraShape, std::size_t& contactsSeen)
+    {
+        DemSolver dem;
+        dem.setThreads(threads);
+        ParticleSystem& ps = dem.system();
+        const int mat = ps.materials().addMaterial(Material(708.5, 1e7, 0.3));
+        ps.materials().setPair(mat, mat, 0.5, 0.4, 0.05);
+        const Vector3d lo(0, 0, 0), hi(0.03, 0.03, 0.06);
+        ps.addBoxWalls(lo, hi, mat);
+        Insertion ins(11);
+        ParticleTemplate t;
+        t.material = mat;
+        t.randomOrientation = true;
+        t.shape = ps.addShape(Superquadric(3.05e-3, 3.05e-3, 3.1e-3, 1e-4, 1.0));
+        if (extraShape) ps.addShape(Superquadric::sphere(2.5e-3));
+        ins.randomSequential(ps, t, lo, Vector3d(0.03, 0.03, 0.055), 80, 5000);
+        dem.setGravity(Vector3d(0, 0, -100.0));
+        const double dt = dem.recommendedTimeStep(1.0);
+        contactsSeen = 0;
+        for (int k = 0; k < 1000; ++k)
+        {
+            dem.advance(dt, 1);
+            contactsSeen += dem.statistics().particleContacts + dem.statistics().wallContacts;
+        }
+        return dem.system().particles();
+    };
+    std::size_t seenFast = 0, seenThreads = 0, seenGeneral = 0;
+    const ParticleState fast = cylinderPour(1, false, seenFast);
+    const ParticleState threads = cylinderPour(2, false, seenThreads);
+    const ParticleState general = cylinderPour(1, true, seenGeneral);
+    ASSERT_EQ(fast.size(), threads.size());
+    ASSERT_EQ(fast.size(), general.size());
+    ASSERT_GT(fast.size(), 30u);
+    for (std::size_t i = 0; i < fast.size(); ++i)
+    {
+        EXPECT_EQ(fast.position[i], threads.position[i]) << i;
+        EXPECT_EQ(fast.omega[i], threads.omega[i]) << i;
+        EXPECT_EQ(fast.orientation[i].coeffs(), threads.orientation[i].coeffs()) << i;
+        EXPECT_EQ(fast.position[i], general.position[i]) << i;
+        EXPECT_EQ(fast.omega[i], general.omega[i]) << i;
+        EXPECT_EQ(fast.orientation[i].coeffs(), general.orientation[i].coeffs()) << i;
+    }
+    EXPECT_EQ(seenFast, seenThreads);
+    EXPECT_EQ(seenFast, seenGeneral);
+    std::printf("cylinder pour: %zu particles, %zu contact-steps\n", fast.size(), seenFast);
+    EXPECT_GT(seenFast, 200u);
+}
