@@ -2,14 +2,17 @@
 
 #include "superDEM/DemSolver.H"
 #include "superDEM/Integrator.H"
+#include "IntegratorKernels.H"
 #include "HertzMindlinForce.H"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <new>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -22,6 +25,20 @@
 #define SUPERDEM_ALWAYS_INLINE __attribute__((always_inline)) inline
 #else
 #define SUPERDEM_ALWAYS_INLINE inline
+#endif
+#if defined(__GNUC__)
+#define SUPERDEM_NOINLINE __attribute__((noinline))
+#else
+#define SUPERDEM_NOINLINE
+#endif
+
+// Everything applyContact calls inlined into it (the law kernel, the
+// rolling torque): the general law path without calls, spills and result
+// structs, and the sphere path's own inlining decisions unchanged
+#if defined(__GNUC__)
+#define SUPERDEM_FLATTEN __attribute__((flatten))
+#else
+#define SUPERDEM_FLATTEN
 #endif
 
 namespace superDEM
@@ -45,6 +62,17 @@ inline double massForContact(const ParticleState& p, std::size_t i)
 inline Eigen::Vector3d centreLineNormal(const Eigen::Vector3d& d, double dist)
 {
     return dist > 0.0 ? Eigen::Vector3d(d/dist) : Eigen::Vector3d::UnitZ();
+}
+
+//- slot = make(), with the result built in slot itself: make() (a
+//  narrow-phase call) returns it by value, and an assignment would take it
+//  through a temporary and a copy (about 17 instructions per pair).
+//  ContactGeometry is trivially destructible, so its storage is reused.
+template<class Make>
+inline void buildInPlace(ContactGeometry& slot, const Make& make)
+{
+    static_assert(std::is_trivially_destructible<ContactGeometry>::value, "storage reuse");
+    ::new (static_cast<void*>(&slot)) ContactGeometry(make());
 }
 
 } // anonymous namespace
@@ -202,7 +230,7 @@ OrientedBox DemSolver::box(std::size_t i) const
 }
 
 
-void DemSolver::applyContact
+SUPERDEM_FLATTEN void DemSolver::applyContact
 (
     const ContactTask& t,
     bool wallContact,
@@ -215,9 +243,14 @@ void DemSolver::applyContact
     const long j = wallContact ? -1 : static_cast<long>(t.j);
     const ContactGeometry& g = t.geometry;
 
+    // (equal bodies: the law parameters, R* and m* of every particle pair
+    // made once per evaluation; a pair never set goes to lawParameters,
+    // which throws)
+    const bool equalPair = j >= 0 && equalLaw_ && !std::isnan(equalLaw_->youngsModulus);
     const int matI = p.material[i];
-    const int matJ = (j >= 0) ? p.material[j] : system_.walls()[t.j].material;
-    const HertzMindlinParameters& prm = lawParameters(matI, matJ);
+    const HertzMindlinParameters& prm = equalPair
+      ? *equalLaw_
+      : lawParameters(matI, j >= 0 ? p.material[j] : system_.walls()[t.j].material);
 
     const Eigen::Vector3d rI = g.point - p.position[i];
     const Eigen::Vector3d vI = p.velocity[i] + p.omega[i].cross(rI);
@@ -229,8 +262,8 @@ void DemSolver::applyContact
     {
         rJ = g.point - p.position[j];
         vJ = p.velocity[j] + p.omega[j].cross(rJ);
-        rEff = effectiveRadius(rEff, radiusCache_[j]);
-        mEff = effectiveMass(mEff, massCache_[j]);
+        rEff = equalPair ? equalREff_ : effectiveRadius(rEff, radiusCache_[j]);
+        mEff = equalPair ? equalMEff_ : effectiveMass(mEff, massCache_[j]);
     }
     if (!(mEff > 0.0)) return;   // two bodies of infinite mass
 
@@ -240,7 +273,8 @@ void DemSolver::applyContact
     rec.normal = g.normal;
 
     // Law: body A = i, body B = j (or the wall); force returned acts on B
-    const ContactForce f = HertzMindlin::force
+    // (the kernel, not the exported HertzMindlin::force)
+    const ContactForce f = hertzMindlinForce
     (
         prm, g.normal, g.overlap, vJ - vI, rEff, mEff, dt, rec.xi
     );
@@ -271,7 +305,7 @@ void DemSolver::applyRolling
     const Eigen::Vector3d wRel = p.omega[i] - (j >= 0 ? p.omega[j] : Eigen::Vector3d::Zero());
     double iEff = p.mode[i] == MotionMode::Free ? p.inertia[i].minCoeff() : 1e300;
     if (j >= 0 && p.mode[j] == MotionMode::Free) iEff = std::min(iEff, p.inertia[j].minCoeff());
-    const Eigen::Vector3d M = HertzMindlin::rollingTorque
+    const Eigen::Vector3d M = rollingResistance
     (
         prm.rollingFriction, rEff, normalForce, wRel, 0.5*iEff, dt
     );
@@ -430,46 +464,61 @@ void DemSolver::detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& r
     if (si.isSphere() && sj.isSphere()) return;
     // Exact cylinder pairs skip the box test: last step's separating axis
     // (one closed-form evaluation) rejects a separated pair faster
-    const bool exactPair = narrow_.exactCylinders && si.isCylinder() && sj.isCylinder();
-    if (exactPair)
+    if (narrow_.exactCylinders && si.isCylinder() && sj.isCylinder())
     {
-        t.hint = -1;
-        t.axis = -1;
+        detectCylinderPair(t);
+        return;
     }
-    else
-    {
-        OrientedBox bi, bj;
-        bi.centre = p.position[i];
-        bi.axes = rot[i];
-        bi.halfExtents = si.halfExtents();
-        bj.centre = p.position[j];
-        bj.axes = rot[j];
-        bj.halfExtents = sj.halfExtents();
-        t.hint = broad_.lastAxis(t.key);
-        t.axis = separatingAxis(bi, bj, t.hint);
-        if (t.axis >= 0) return;
-    }
-    // The history is only read here; it changes in the serial pass
-    // (a zero normal: the record was a sphere pair's until a shape changed)
-    const ContactRecord& found = pairHistory_.recs[t.index];
-    const Eigen::Vector3d* warm =
-        live(found) && !found.normal.isZero(0.0) ? &found.normal : nullptr;
-    const BodyPose& A = poses_[i];
-    const BodyPose& B = poses_[j];
-    // (cylinder pairs straight to their path: bodyBody's frame is the
-    // generic iteration's)
-    t.geometry = exactPair
-      ? cylinderCylinder(A, B, warm, narrow_)
-      : bodyBody(A, B, warm, narrow_);
+    OrientedBox bi, bj;
+    bi.centre = p.position[i];
+    bi.axes = rot[i];
+    bi.halfExtents = si.halfExtents();
+    bj.centre = p.position[j];
+    bj.axes = rot[j];
+    bj.halfExtents = sj.halfExtents();
+    t.hint = broad_.lastAxis(t.key);
+    t.axis = separatingAxis(bi, bj, t.hint);
+    if (t.axis >= 0) return;
+    t.geometry = bodyBody(poses_[i], poses_[j], warmNormal(t), narrow_);
     t.narrow = true;
 }
 
 
-void DemSolver::detectWall(ContactTask& t) const
+// (out of line: inlined, it changed the register use of the sphere loops
+// in computeForces, 6 instructions more per sphere step)
+SUPERDEM_NOINLINE void DemSolver::detectCylinderPair(ContactTask& t) const
+{
+    t.hint = -1;
+    t.axis = -1;
+    // (straight to the cylinder path: bodyBody's frame is the generic
+    // iteration's)
+    buildInPlace
+    (
+        t.geometry,
+        [&] { return cylinderCylinder(poses_[t.i], poses_[t.j], warmNormal(t), narrow_); }
+    );
+    t.narrow = true;
+}
+
+
+const Eigen::Vector3d* DemSolver::warmNormal(const ContactTask& t) const
+{
+    // The history is only read here; it changes in the serial pass
+    // (a zero normal: the record was a sphere pair's until a shape changed)
+    const ContactRecord& found = pairHistory_.recs[t.index];
+    return live(found) && !found.normal.isZero(0.0) ? &found.normal : nullptr;
+}
+
+
+// (out of line, as detectCylinderPair)
+SUPERDEM_NOINLINE void DemSolver::detectWall(ContactTask& t) const
 {
     // Spheres: sphereWallContact in the serial pass
     if (system_.particleShape(t.i).isSphere()) return;
-    t.geometry = bodyPlane(poses_[t.i], system_.walls()[t.j], narrow_);
+    buildInPlace
+    (
+        t.geometry, [&] { return bodyPlane(poses_[t.i], system_.walls()[t.j], narrow_); }
+    );
 }
 
 
@@ -562,7 +611,9 @@ void DemSolver::computeForces(double dt)
          && massCache_[i] == massCache_[0] && p.material[i] == p.material[0];
     }
     equalSpheres_ = allEqual && !anyNonSphere;
-    if (equalSpheres_)
+    // (equal bodies of any shape: equalLaw_ set, for applyContact too)
+    equalLaw_ = nullptr;
+    if (allEqual)
     {
         equalREff_ = effectiveRadius(radiusCache_[0], radiusCache_[0]);
         equalMEff_ = effectiveMass(massCache_[0], massCache_[0]);
@@ -604,9 +655,16 @@ void DemSolver::computeForces(double dt)
 
     // Spheres (closed-form geometry and the law in one pass, no task)
     const bool allSpheres = !anyNonSphere;
+    // (and exact cylinders: pairs straight to detectCylinderPair, no shape
+    // lookups per pair)
+    bool allCylinders = anyNonSphere && narrow_.exactCylinders;
+    for (std::size_t s = 0; s < system_.nShapes() && allCylinders; ++s)
+    {
+        allCylinders = system_.shape(static_cast<int>(s)).isCylinder();
+    }
     auto isSphere = [&](std::size_t i)
     {
-        return allSpheres || system_.particleShape(i).isSphere();
+        return allSpheres || (!allCylinders && system_.particleShape(i).isSphere());
     };
 
     // ---- the serial part of a pair task: OBB cache, history, law, sums
@@ -625,7 +683,8 @@ void DemSolver::computeForces(double dt)
         const Superquadric& si = system_.particleShape(i);
         const Superquadric& sj = system_.particleShape(j);
         ++stats_.candidatePairs;
-        broad_.remember(t.key, t.hint, t.axis);
+        // (nothing to remember without a separating box axis)
+        if (t.axis >= 0) broad_.remember(t.key, t.hint, t.axis);
         if (!t.narrow)
         {
             ++stats_.obbRejected;
@@ -710,7 +769,8 @@ void DemSolver::computeForces(double dt)
         else
         {
             ContactTask t = makeTask(k, i, j, pairKey(i, j));
-            detectPair(t, rot_);
+            if (allCylinders) detectCylinderPair(t);
+            else detectPair(t, rot_);
             finishPair(t);
         }
     };
@@ -836,8 +896,9 @@ void DemSolver::advance(double dt, int nSubSteps)
                 {
                     R = system_.rotation(i);
                 }
-                Integrator::kick(p, i, force(i), torque(i), 0.5*dt, R);
-                Integrator::drift(p, i, dt, R);
+                // (the kernels, inlined: no call per particle)
+                kickWithRotation(p, i, force(i), torque(i), 0.5*dt, R);
+                driftWith(p, i, dt, R);
                 rotOrientation_[i] = p.orientation[i];
             }
             rotationsCurrent_ = true;
@@ -866,7 +927,7 @@ void DemSolver::advance(double dt, int nSubSteps)
             const std::size_t i = static_cast<std::size_t>(k);
             if (haveRotations)
             {
-                Integrator::kick(p, i, force(i), torque(i), 0.5*dt, rot_[i]);
+                kickWithRotation(p, i, force(i), torque(i), 0.5*dt, rot_[i]);
             }
             else if (isotropic_[i])
             {

@@ -293,6 +293,12 @@ private:
     //  history and the OBB cache, writes only the task)
     void detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& rot) const;
 
+    //- detectPair for a pair of exact cylinders (no box test)
+    void detectCylinderPair(ContactTask& t) const;
+
+    //- Last step's normal of pair task t for a warm start (null: none)
+    const Eigen::Vector3d* warmNormal(const ContactTask& t) const;
+
     //- Detection of one wall task (thread-safe)
     void detectWall(ContactTask& t) const;
 
@@ -365,8 +371,10 @@ private:
     void sphereLaw(const SphereContact& c, ContactRecord& rec, double dt);
 
     //- True when all particles are spheres of one radius, mass and
-    //  material (this evaluation); then every sphere pair has these law
-    //  parameters (in lawCache_), R* and m*
+    //  material (this evaluation). All particles of one contact radius,
+    //  mass and material, of any shape: equalLaw_ is set (else null), and
+    //  every particle pair has these law parameters (in lawCache_), R* and
+    //  m*
     bool equalSpheres_ = false;
     const HertzMindlinParameters* equalLaw_ = nullptr;
     double equalREff_ = 0.0;
