@@ -39,7 +39,7 @@ void Integrator::kick
     const Eigen::Matrix3d& R
 )
 {
-    kickWith(p, i, F, T, h, [&]() -> const Eigen::Matrix3d& { return R; });
+    kickWithRotation(p, i, F, T, h, R);
 }
 
 
