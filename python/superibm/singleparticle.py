@@ -482,7 +482,7 @@ def default_domain(re):
     for Re < 20, where the disturbance decays slowly (1/r in Stokes flow;
     at Re = 10, D/dx = 8, 5/15/5 raised C_D by 2.2 %: 4.378 against
     4.286); 5/15/5 above, measured to change C_D by less than the reported
-    error (Re = 100: 1.1 % against 7.3 %)."""
+    error (Re = 100, wall forcing: 1.4 % against 1.74 %)."""
     return (20.0, 40.0, 20.0) if re < 20 else (5.0, 15.0, 5.0)
 
 
@@ -530,6 +530,11 @@ def add_arguments(p):
                    help=f"default: simple below Re = {SIMPLE_BELOW_RE:g}, else transient")
     p.add_argument("--full", action="store_true",
                    help="the paper's full size: D/dx 30, domain 20/40/20 d")
+    p.add_argument("--forcing", default=None, choices=tuple(FORCINGS),
+                   help="default: fraction on the SIMPLE path, wall (with sharp flux) otherwise")
+    p.add_argument("--convection", default=None, choices=("auto",) + tuple(CONVECTION),
+                   help="div(phi,U); auto: cubic when time marching, linear on the SIMPLE"
+                        f" path, linearUpwind above a grid Re of {CENTRAL_MAX_CELL_RE:g}")
 
 
 def case_from_args(a):
@@ -543,7 +548,8 @@ def case_from_args(a):
                 downstream=a.downstream if a.downstream is not None else down,
                 side=a.side if a.side is not None else side,
                 growth=a.growth, convective_times=a.convective_times,
-                max_co=a.maxCo, algorithm=a.algorithm)
+                max_co=a.maxCo, algorithm=a.algorithm,
+                forcing=a.forcing, convection=a.convection)
 
 
 if __name__ == "__main__":
