@@ -58,6 +58,16 @@ Description
     = 8: Re = 10 (20/40/20 d) C_D 4.2814 against 4.2855, Re = 100 (5/15/5
     d) 1.1621 against 1.1661 (Clift-Grace-Weber 4.258, 1.087).
 
+    sharpFlux yes (with method wall) also makes the body a wall for the
+    pressure equation (constrainFlux, called from pEqn.H): the partly
+    covered cells of the fraction method let fluid through the body (Stokes
+    array: up to 0.11 U h^2 through the faces of cells whose centre is
+    inside; with sharpFlux 2e-8). Sphere, Re = 100, D/dx = 8, 5/15/5 d:
+    C_D 1.1225 (+3.3 %), with Gauss cubic convection 1.1059 (+1.7 %); in
+    20/40/20 d 1.0903 (+0.3 %). Zick-Homsy: -1.48 % at D/dx 8, -0.16 % at
+    16. Tested for fixed and prescribed bodies; free bodies use it as they
+    are (a cell whose centre leaves the body starts from U_p).
+
     Motion modes: fixed (eps computed once, no DEM), prescribed (given
     velocity and angular velocity), free (libsuperDEM: fluid load, gravity
     and buoyancy, contacts). Particles are replicated on every processor;
@@ -90,8 +100,13 @@ Usage
     }
 
     volumeFraction { maxDepth 2; refineBand 1; }   // (optional)
-    forcing { method fraction; scale viscous; penaltyNumber 28; } // (optional)
-                                    // method wall: see below; scale matrix
+    forcing                         // (optional)
+    {
+        method          fraction;   // fraction | wall (see above)
+        sharpFlux       no;         // method wall: inside cells' faces are walls
+        scale           viscous;    // viscous | matrix (fraction: the rate)
+        penaltyNumber   28;         // beta of the viscous rate
+    }
     maxFractionGap  1e-6;           // fully covered: eps = 1 - gap (optional)
 
     steadyState                     // (optional) write and end once steady:
