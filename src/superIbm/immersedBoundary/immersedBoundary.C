@@ -204,12 +204,15 @@ void Foam::immersedBoundary::mapForcing(const label i)
     const scalarField& V = mesh_.V();
 
     // Search one layer of cells beyond the bounding sphere: the cells next
-    // to the inside ones are about as large as the covered cells
+    // to the inside ones are about as large as the covered cells. The
+    // largest over all processors, so that a processor holding only such a
+    // neighbour (no covered cell) still finds it.
     scalar margin = 0;
     for (const label c : cells_[i])
     {
         margin = max(margin, 2*Foam::cbrt(V[c]));
     }
+    reduce(margin, maxOp<scalar>());
     DynamicList<scalar> weights;
     cellMap_->wallCells
     (
