@@ -226,7 +226,6 @@ void Foam::immersedBoundary::mapForcing(const label i)
 
     // Inside cells hold U_p (the fully covered rate); a wall cell's rate
     // nu w grows without bound as its centre nears the surface
-    label nInside = 0;
     wallRate_[i].setSize(weights.size());
     if (sharpFlux_)
     {
@@ -244,7 +243,6 @@ void Foam::immersedBoundary::mapForcing(const label i)
         {
             wallRate_[i][k] = solidRate;
             insideCells_[i].append(forceCells_[i][k]);
-            ++nInside;
         }
         else
         {
@@ -258,7 +256,7 @@ void Foam::immersedBoundary::mapForcing(const label i)
             insideOf_[c] = i;
         }
     }
-    if (returnReduce(nInside, sumOp<label>()) == 0)
+    if (returnReduce(insideCells_[i].size(), sumOp<label>()) == 0)
     {
         WarningInFunction
             << "particle " << names_[i] << ": no cell centre lies inside,"
@@ -279,7 +277,6 @@ void Foam::immersedBoundary::constrainFlux
     {
         return;
     }
-    const superDEM::ParticleState& ps = dem_.system().particles();
     const vectorField& Cf = mesh_.Cf();
     const vectorField& Sf = mesh_.Sf();
     const labelUList& own = mesh_.owner();
@@ -287,13 +284,7 @@ void Foam::immersedBoundary::constrainFlux
 
     const auto rigidFlux = [&](const label i, const point& x, const vector& S)
     {
-        return S & toFoam
-        (
-            superDEM::rigidBodyVelocity
-            (
-                ps.velocity[i], ps.omega[i], ps.position[i], toEigen(x)
-            )
-        );
+        return S & particleVelocity(i, x);
     };
 
     scalarField& phi = phiHbyA.primitiveFieldRef();
@@ -826,7 +817,7 @@ Foam::scalar Foam::immersedBoundary::forceScale(const label i) const
 Foam::vector Foam::immersedBoundary::particleVelocity
 (
     const label i,
-    const label c
+    const point& x
 ) const
 {
     const superDEM::ParticleState& ps = dem_.system().particles();
@@ -834,9 +825,19 @@ Foam::vector Foam::immersedBoundary::particleVelocity
     (
         superDEM::rigidBodyVelocity
         (
-            ps.velocity[i], ps.omega[i], ps.position[i], toEigen(mesh_.C()[c])
+            ps.velocity[i], ps.omega[i], ps.position[i], toEigen(x)
         )
     );
+}
+
+
+Foam::vector Foam::immersedBoundary::particleVelocity
+(
+    const label i,
+    const label c
+) const
+{
+    return particleVelocity(i, mesh_.C()[c]);
 }
 
 

@@ -382,6 +382,9 @@ class immersedBoundary
         //  the force that makes a coefficient (eq. 2.18-2.20)
         scalar forceScale(const label i) const;
 
+        //- Rigid-body velocity of particle i at the point x
+        vector particleVelocity(const label i, const point& x) const;
+
         //- Rigid-body velocity of particle i at the centre of cell c
         vector particleVelocity(const label i, const label c) const;
 

@@ -104,6 +104,22 @@ Foam::scalar Foam::particleCellMap::cellFraction
 }
 
 
+Foam::labelList Foam::particleCellMap::cellsNear
+(
+    const Eigen::Vector3d& X,
+    const scalar r
+) const
+{
+    const point centre(X(0), X(1), X(2));
+    const treeBoundBox bb(centre - vector::uniform(r), centre + vector::uniform(r));
+    if (!bb.overlaps(search_.cellTree().bb()))
+    {
+        return labelList();
+    }
+    return search_.cellTree().findBox(bb);
+}
+
+
 void Foam::particleCellMap::covered
 (
     const superDEM::Superquadric& shape,
@@ -116,18 +132,7 @@ void Foam::particleCellMap::covered
     cells.clear();
     fractions.clear();
 
-    const scalar r = shape.boundingRadius();
-    const point centre(X(0), X(1), X(2));
-    const treeBoundBox bb(centre - vector::uniform(r), centre + vector::uniform(r));
-
-    if (!bb.overlaps(search_.cellTree().bb()))
-    {
-        return;
-    }
-
-    const labelList candidates(search_.cellTree().findBox(bb));
-
-    for (const label celli : candidates)
+    for (const label celli : cellsNear(X, shape.boundingRadius()))
     {
         const scalar eps = cellFraction(celli, shape, X, R);
         if (eps > SMALL)
@@ -158,14 +163,7 @@ void Foam::particleCellMap::wallCells
         return shape.surfaceDistance(R.transpose()*(toEigen(x) - X));
     };
 
-    const scalar r = shape.boundingRadius() + margin;
-    const point centre(X(0), X(1), X(2));
-    const treeBoundBox bb(centre - vector::uniform(r), centre + vector::uniform(r));
-    if (!bb.overlaps(search_.cellTree().bb()))
-    {
-        return;
-    }
-    const labelList candidates(search_.cellTree().findBox(bb));
+    const labelList candidates(cellsNear(X, shape.boundingRadius() + margin));
 
     // Signed distances of the candidates' centres; cells outside the box
     // are farther than margin from the surface and count as outside

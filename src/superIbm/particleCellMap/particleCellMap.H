@@ -67,6 +67,12 @@ class particleCellMap
         superDEM::VolumeFractionControls controls_;
 
 
+    // Private Member Functions
+
+        //- Cells whose bounding box meets the cube of half-width r round X
+        labelList cellsNear(const Eigen::Vector3d& X, const scalar r) const;
+
+
 public:
 
     // Constructors
