@@ -94,85 +94,77 @@ def stokes_drag_factor(case):
     return force / (6 * math.pi * 1.0 * 0.5 * 1e-3)
 
 
-@pytest.fixture(scope="module")
-def stokes_results(tmp_path_factory):
-    out = {}
-    for n in (16, 32):
-        case = stokes_case(tmp_path_factory.mktemp(f"stokes{n}"), n, end_time=2.0)
-        cases.run(case, "superIbmFoam")
-        out[n] = (case, stokes_drag_factor(case))
-    return out
-
-
-def test_stokes_drag_converges_to_zick_homsy(stokes_results):
-    phi = math.pi / 6 / CUBE**3
-    k_ref = zick_homsy(phi)
-    err = {n: stokes_results[n][1] / k_ref - 1 for n in stokes_results}
-    print("Stokes array K error:", {n / CUBE: e for n, e in err.items()})
-    # The viscous forcing rate (penaltyNumber 28) is calibrated on these
-    # arrays; the drag must then hold within 2 % at D/dx = 8 and 16.
-    assert abs(err[16]) < 0.02
-    assert abs(err[32]) < 0.02
-
-
 def with_forcing(case, entries):
     """Add `forcing { entries }` to the case's particleProperties."""
     pp = case / "constant/particleProperties"
     pp.write_text(pp.read_text().replace("particles\n", f"forcing {{ {entries} }}\n\nparticles\n", 1))
 
 
-@pytest.fixture(scope="module")
-def wall_results(tmp_path_factory):
+def stokes_runs(tmp_path_factory, tag, forcing=""):
+    """{n: (case, K)} of the Stokes array on n = 16 and 32 (D/dx 8, 16)
+    with the given forcing entries (none: the default fraction forcing)."""
     out = {}
     for n in (16, 32):
-        case = stokes_case(tmp_path_factory.mktemp(f"wall{n}"), n, end_time=2.0)
-        with_forcing(case, "method wall;")
+        case = stokes_case(tmp_path_factory.mktemp(f"{tag}{n}"), n, end_time=2.0)
+        if forcing:
+            with_forcing(case, forcing)
         cases.run(case, "superIbmFoam")
-        assert "wall forcing" in (case / "log.superIbmFoam").read_text()
         out[n] = (case, stokes_drag_factor(case))
     return out
+
+
+def zick_homsy_errors(results, label):
+    """Relative error of K against Zick & Homsy for each n of results."""
+    k_ref = zick_homsy(math.pi / 6 / CUBE**3)
+    err = {n: results[n][1] / k_ref - 1 for n in results}
+    print(f"{label}, Stokes array K error:", {n / CUBE: e for n, e in err.items()})
+    return err
+
+
+WALL = "method wall;"
+SHARP = "method wall; sharpFlux yes;"
+
+
+@pytest.fixture(scope="module")
+def stokes_results(tmp_path_factory):
+    return stokes_runs(tmp_path_factory, "stokes")
+
+
+@pytest.fixture(scope="module")
+def wall_results(tmp_path_factory):
+    out = stokes_runs(tmp_path_factory, "wall", WALL)
+    for case, _ in out.values():
+        assert "wall forcing" in (case / "log.superIbmFoam").read_text()
+    return out
+
+
+@pytest.fixture(scope="module")
+def sharp_results(tmp_path_factory):
+    return stokes_runs(tmp_path_factory, "sharp", SHARP)
+
+
+def test_stokes_drag_converges_to_zick_homsy(stokes_results):
+    err = zick_homsy_errors(stokes_results, "fraction forcing")
+    # The viscous forcing rate (penaltyNumber 28) is calibrated on these
+    # arrays; the drag must then hold within 2 % at D/dx = 8 and 16.
+    assert abs(err[16]) < 0.02
+    assert abs(err[32]) < 0.02
 
 
 def test_wall_forcing_converges_to_zick_homsy_without_a_constant(wall_results):
     """forcing { method wall; } has no calibrated rate: the cells next to
     the inside ones make the viscous stencil exact for a linear wall
     profile.  Measured: -1.54 % at D/dx = 8, -0.05 % at 16."""
-    k_ref = zick_homsy(math.pi / 6 / CUBE**3)
-    err = {n: wall_results[n][1] / k_ref - 1 for n in wall_results}
-    print("wall forcing, Stokes array K error:", {n / CUBE: e for n, e in err.items()})
+    err = zick_homsy_errors(wall_results, "wall forcing")
     assert abs(err[16]) < 0.02
     assert abs(err[32]) < 0.005
     assert abs(err[32]) < abs(err[16]) / 4      # second order or better
 
 
-def test_wall_forcing_two_ranks_give_serial_forces(wall_results, tmp_path):
-    """The sphere straddles the processor boundary: the inside neighbours
-    across it count (their centres from the patch's delta)."""
-    _, k_serial = wall_results[16]
-    case = stokes_case(tmp_path, 16, end_time=2.0)
-    with_forcing(case, "method wall;")
-    cases.run(case, "decomposePar", "-force")
-    cases.run(case, "superIbmFoam", parallel=2)
-    assert stokes_drag_factor(case) == pytest.approx(k_serial, rel=1e-6)
-
-
-@pytest.fixture(scope="module")
-def sharp_results(tmp_path_factory):
-    out = {}
-    for n in (16, 32):
-        case = stokes_case(tmp_path_factory.mktemp(f"sharp{n}"), n, end_time=2.0)
-        with_forcing(case, "method wall; sharpFlux yes;")
-        cases.run(case, "superIbmFoam")
-        out[n] = (case, stokes_drag_factor(case))
-    return out
-
-
 def test_sharp_flux_converges_to_zick_homsy(sharp_results):
     """The inside cells as a wall for the pressure equation keep the Stokes
     drag (measured -1.48 % at D/dx = 8, -0.16 % at 16)."""
-    k_ref = zick_homsy(math.pi / 6 / CUBE**3)
-    err = {n: sharp_results[n][1] / k_ref - 1 for n in sharp_results}
-    print("sharp flux, Stokes array K error:", {n / CUBE: e for n, e in err.items()})
+    err = zick_homsy_errors(sharp_results, "sharp flux")
     assert abs(err[16]) < 0.02
     assert abs(err[32]) < 0.005
 
@@ -211,15 +203,6 @@ def test_sharp_flux_lets_no_flux_through_the_inside_cells(sharp_results, stokes_
     assert fraction > 100 * sharp
 
 
-def test_sharp_flux_two_ranks_give_serial_forces(sharp_results, tmp_path):
-    _, k_serial = sharp_results[16]
-    case = stokes_case(tmp_path, 16, end_time=2.0)
-    with_forcing(case, "method wall; sharpFlux yes;")
-    cases.run(case, "decomposePar", "-force")
-    cases.run(case, "superIbmFoam", parallel=2)
-    assert stokes_drag_factor(case) == pytest.approx(k_serial, rel=1e-6)
-
-
 @pytest.mark.parametrize("entries, message", [
     ("method sharp;", "expected fraction or wall"),
     ("sharpFlux yes;", "sharpFlux needs method wall"),
@@ -246,16 +229,23 @@ def test_steady_drag_does_not_depend_on_time_step(tmp_path, stokes_results):
     assert stokes_drag_factor(case) == pytest.approx(k_small, rel=2e-3)
 
 
-def test_two_ranks_give_serial_forces(stokes_results, tmp_path):
-    serial_case, k_serial = stokes_results[16]
+@pytest.mark.parametrize("results, forcing", [
+    ("stokes_results", ""), ("wall_results", WALL), ("sharp_results", SHARP)],
+    ids=["fraction", "wall", "wallSharp"])
+def test_two_ranks_give_serial_forces(results, forcing, tmp_path, request):
+    """The sphere straddles the processor boundary; with the wall forcing
+    the inside neighbours across it count (their centres from the patch's
+    delta) and, with sharpFlux, so do the walls of the inside cells."""
+    _, k_serial = request.getfixturevalue(results)[16]
     case = stokes_case(tmp_path, 16, end_time=2.0)
+    if forcing:
+        with_forcing(case, forcing)
     cases.run(case, "decomposePar", "-force")
     cases.run(case, "superIbmFoam", parallel=2)
-    k_par = stokes_drag_factor(case)
-    assert k_par == pytest.approx(k_serial, rel=1e-6)
+    assert stokes_drag_factor(case) == pytest.approx(k_serial, rel=1e-6)
 
 
-@pytest.mark.parametrize("forcing", ["", "method wall; sharpFlux yes;"], ids=["fraction", "wallSharp"])
+@pytest.mark.parametrize("forcing", ["", SHARP], ids=["fraction", "wallSharp"])
 def test_restart_continues_exactly(tmp_path, forcing):
     """A prescribed moving sphere (eps, and the wall cells, recomputed each
     step): stop at 0.25, restart, and compare with the uninterrupted run."""
@@ -287,7 +277,7 @@ def test_restart_continues_exactly(tmp_path, forcing):
     assert np.abs(ua - ub).max() <= 1e-8 * np.abs(ua).max()
 
 
-@pytest.mark.parametrize("forcing", ["", "method wall; sharpFlux yes;"], ids=["fraction", "wallSharp"])
+@pytest.mark.parametrize("forcing", ["", SHARP], ids=["fraction", "wallSharp"])
 def test_momentum_balance_from_written_fields(tmp_path, forcing):
     """The force the fluid receives (sum of rho f V over the written ibmForce
     field) is minus the force reported on the particle."""
