@@ -16,15 +16,23 @@ using Eigen::Vector3d;
 namespace
 {
 
+const Vector3d lo(0, 0, 0), hi(0.03, 0.03, 0.06);
+
+//- The pours' box [lo, hi] with walls of their one material (returned)
+int boxOfOneMaterial(ParticleSystem& ps)
+{
+    const int mat = ps.materials().addMaterial(Material(708.5, 1e7, 0.3));
+    ps.materials().setPair(mat, mat, 0.5, 0.4, 0.05);
+    ps.addBoxWalls(lo, hi, mat);
+    return mat;
+}
+
 DemSolver pour(int threads, int steps, std::size_t& contactsSeen, double& maxOverlap)
 {
     DemSolver dem;
     dem.setThreads(threads);
     ParticleSystem& ps = dem.system();
-    const int mat = ps.materials().addMaterial(Material(708.5, 1e7, 0.3));
-    ps.materials().setPair(mat, mat, 0.5, 0.4, 0.05);
-    const Vector3d lo(0, 0, 0), hi(0.03, 0.03, 0.06);
-    ps.addBoxWalls(lo, hi, mat);
+    const int mat = boxOfOneMaterial(ps);
     Insertion ins(3);
     ParticleTemplate t;
     t.material = mat;
@@ -145,10 +153,7 @@ TEST(Threads, CylinderBedFastDispatchMatchesGeneralPaths)
         DemSolver dem;
         dem.setThreads(threads);
         ParticleSystem& ps = dem.system();
-        const int mat = ps.materials().addMaterial(Material(708.5, 1e7, 0.3));
-        ps.materials().setPair(mat, mat, 0.5, 0.4, 0.05);
-        const Vector3d lo(0, 0, 0), hi(0.03, 0.03, 0.06);
-        ps.addBoxWalls(lo, hi, mat);
+        const int mat = boxOfOneMaterial(ps);
         Insertion ins(11);
         ParticleTemplate t;
         t.material = mat;
