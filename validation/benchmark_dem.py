@@ -3,7 +3,8 @@
 Measures particle-steps per second for
   1. the packed Vollmari sphere bed and cylinder bed (the settled states of
      tutorials/vollmariPacking/{spheres,cylinders}; the tutorial is run
-     first if it has no state), restarted for a fixed number of steps;
+     first if it has no state), restarted for a fixed number of steps
+     (no state written inside the timed loop);
   2. the same sphere bed in LIGGGHTS 3.8.0 (Debian package liggghts, Hertz
      with tangential history, same materials, walls and time step), side by
      side with the ratio;
@@ -65,8 +66,11 @@ def restart_benchmark(name, steps, threads=1):
     for sub in ("system", "constant", t0):
         shutil.copytree(src / sub, dest / sub)
     cd = dest / "system/controlDict"
+    # No state written inside the timed loop (the LIGGGHTS run dumps
+    # nothing either): writing the settled sphere bed costs ~8 % of a
+    # 2000-step run
     for key, value in (("settledKineticEnergy", 0), ("vtkSegments", 0),
-                       ("writeControl", "timeStep"), ("writeInterval", steps),
+                       ("writeControl", "timeStep"), ("writeInterval", 100 * steps),
                        ("progressInterval", max(1, steps // 4)), ("startFrom", "latestTime"),
                        ("demThreads", threads)):
         cases.set_entry(cd, key, value)
