@@ -256,3 +256,22 @@ def test_grid_study_rows_extrapolate_the_sphere():
     assert len(extrapolated) == 1
     assert extrapolated[0]["value"] == pytest.approx(1.09, rel=1e-9)
     assert extrapolated[0]["case"] == "sphere-Re100-r16"
+
+
+def test_domain_rows_extrapolate_in_one_over_L():
+    """compare() on made-up Re 0.1 boxes C_D = 240 (1 + 0.8/L), L the side
+    half-width 10, 20, 40 d: both two-box extrapolations give 240, and the
+    20-vs-40 row documents the confinement of the default box."""
+    results = {}
+    for tag, side in (("dom10", 10), ("", 20), ("dom40", 40)):
+        name, case = validation.make("sphere", 0.1, upstream=side, downstream=2 * side,
+                                     side=side, tag=tag)
+        results[name] = {"name": name, "params": case.params(),
+                         "Cd": 240.0 * (1 + 0.8 / side), "Cl": 0.0, "Ct": 0.0}
+    rows = validation.compare(results)
+    inf = [r for r in rows if r["quantity"].startswith("C_D extrapolated to an unbounded")]
+    assert [r["case"] for r in inf] == ["sphere-Re0.1-r8", "sphere-Re0.1-r8-dom40"]
+    assert all(r["value"] == pytest.approx(240.0, rel=1e-12) for r in inf)
+    box = [r for r in rows if r["quantity"] == "C_D domain 20/40/20 vs 40/80/40"]
+    assert len(box) == 1 and box[0]["value"] == pytest.approx(249.6)
+    assert box[0]["reference"] == pytest.approx(244.8) and box[0]["pass"] == "n/a"

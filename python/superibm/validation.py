@@ -131,6 +131,9 @@ def all_cases(quick=False):
     # confinement at Re = 0.1: the paper's 20/40/20 d against 10/20/10 d,
     # extrapolated to an unbounded domain assuming C_D - C_D(inf) ~ 1/L
     add("sphere", 0.1, upstream=10, downstream=20, side=10, tag="dom10")
+    # and 40/80/40 d: beyond the Oseen length d/Re = 10 d the disturbance
+    # decays faster than 1/r, so the two smaller boxes alone overstate it
+    add("sphere", 0.1, upstream=40, downstream=80, side=40, tag="dom40")
     for re_ in (1, 100):
         for r in GRID_STUDY:
             add("sphere", re_, resolution=r)
@@ -377,13 +380,26 @@ def compare(results):
     # Re = 0.1: domain-extrapolated C_D (confinement removed)
     name10, r10 = get("sphere", 0.1, tag="dom10")
     name20, r20 = get("sphere", 0.1)
+    name40, r40 = get("sphere", 0.1, tag="dom40")
+
+    def unbounded(small, large):
+        """C_D at L -> infinity from two boxes, assuming C_D - C_D(inf) ~ 1/L
+        (an upper bound on the correction once L passes the Oseen length)"""
+        sa, sb = small["params"]["side"], large["params"]["side"]
+        return (sb * large["Cd"] - sa * small["Cd"]) / (sb - sa)
+
     if r10 and r20:
-        s10, s20 = r10["params"]["side"], r20["params"]["side"]
-        cd_inf = (s20 * r20["Cd"] - s10 * r10["Cd"]) / (s20 - s10)
+        cd_inf = unbounded(r10, r20)
         rows.append(row(name20, "C_D extrapolated to an unbounded domain (1/L)", cd_inf,
                         ref.clift_grace_weber(0.1), "Clift-Grace-Weber", T["resolved"]))
         rows.append(row(name20, "C_D domain 20/40/20 vs unbounded (1/L)", r20["Cd"],
                         cd_inf, f"extrapolation from {name10} and {name20}", None))
+    if r20 and r40:
+        rows.append(row(name40, "C_D extrapolated to an unbounded domain (1/L, 20 and 40 d)",
+                        unbounded(r20, r40), ref.clift_grace_weber(0.1), "Clift-Grace-Weber",
+                        T["resolved"]))
+        rows.append(row(name20, "C_D domain 20/40/20 vs 40/80/40", r20["Cd"], r40["Cd"],
+                        f"same case in 40/80/40 d ({name40})", None))
     # domain check: the effect of 5/15/5 against 20/40/20 must stay below the
     # error reported at Re = 100 (which runs in 5/15/5); at Re = 10 it does
     # not, so Re = 10 runs in 20/40/20 and the row only documents it
