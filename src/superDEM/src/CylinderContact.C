@@ -161,6 +161,21 @@ bool overlapCentroid
 
 // * * * * * * * * * * * * * * * Cylinder pair * * * * * * * * * * * * * * //
 
+//- Cylinder C at a unit normal n: u.n, and n - (u.n) u with its norm (what
+//  the support point and the stratum of n both need)
+struct AxialSplit
+{
+    double an;
+    Eigen::Vector3d radial;
+    double rho;
+
+    AxialSplit(const Cylinder& C, const Eigen::Vector3d& n)
+    :
+        an(C.axis.dot(n)), radial(n - an*C.axis), rho(radial.norm())
+    {}
+};
+
+
 //- The depth function of a cylinder pair and its derivatives
 class PairDepth
 {
@@ -234,13 +249,16 @@ public:
     //- Centred support of C along n (n need not be unit)
     static Eigen::Vector3d support(const Cylinder& C, const Eigen::Vector3d& n)
     {
-        const double an = C.axis.dot(n);
-        const Eigen::Vector3d radial = n - an*C.axis;
-        const double rn = radial.norm();
-        Eigen::Vector3d s = (an < 0.0 ? -C.halfLength : C.halfLength)*C.axis;
+        return support(C, AxialSplit(C, n), n.norm());
+    }
+
+    //- The same from the split of n (of norm nNorm)
+    static Eigen::Vector3d support(const Cylinder& C, const AxialSplit& n, double nNorm)
+    {
+        Eigen::Vector3d s = (n.an < 0.0 ? -C.halfLength : C.halfLength)*C.axis;
         // Along the axis (to round-off) the face centre, a valid support
         // point; the rim direction would be noise
-        if (rn > 1e-12*n.norm()) s += (C.radius/rn)*radial;
+        if (n.rho > 1e-12*nNorm) s += (C.radius/n.rho)*n.radial;
         return s;
     }
 
@@ -615,12 +633,15 @@ inline bool onFace(const Eigen::Vector3d& u, double un, const Eigen::Vector3d& n
     return std::abs(un) > 0.5 && (n - un*u).norm() <= kinkTolerance;
 }
 
-//- Stratum of a unit normal n for the pair
-Stratum classify(const Cylinder& A, const Cylinder& B, const Eigen::Vector3d& n)
+//- The same from the split of n
+inline bool onFace(const AxialSplit& n)
 {
-    const double au = A.axis.dot(n), bv = B.axis.dot(n);
-    if (onFace(A.axis, au, n)) return Stratum::faceA;
-    if (onFace(B.axis, bv, n)) return Stratum::faceB;
+    return std::abs(n.an) > 0.5 && n.rho <= kinkTolerance;
+}
+
+//- Stratum of a normal on neither face, from u_A.n and u_B.n
+inline Stratum sideStratum(double au, double bv)
+{
     const bool sideA = std::abs(au) <= kinkTolerance;
     const bool sideB = std::abs(bv) <= kinkTolerance;
     if (sideA && sideB) return Stratum::cross;
@@ -629,14 +650,43 @@ Stratum classify(const Cylinder& A, const Cylinder& B, const Eigen::Vector3d& n)
     return Stratum::smooth;
 }
 
-
-//- True if warm start w (last step's minimum, tilted by the motion since)
-//  is the crossing of the two side circles, within snap of both, and the
-//  crossed-axes candidate is the best of the closed forms
-inline bool crossingFollowed
+//- Stratum of a unit normal n for the pair, given au = u_A.n, bv = u_B.n
+Stratum classify
 (
     const Cylinder& A,
     const Cylinder& B,
+    const Eigen::Vector3d& n,
+    double au,
+    double bv
+)
+{
+    if (onFace(A.axis, au, n)) return Stratum::faceA;
+    if (onFace(B.axis, bv, n)) return Stratum::faceB;
+    return sideStratum(au, bv);
+}
+
+Stratum classify(const Cylinder& A, const Cylinder& B, const Eigen::Vector3d& n)
+{
+    return classify(A, B, n, A.axis.dot(n), B.axis.dot(n));
+}
+
+//- The same from the splits of n for A and B
+inline Stratum classify(const AxialSplit& a, const AxialSplit& b)
+{
+    if (onFace(a)) return Stratum::faceA;
+    if (onFace(b)) return Stratum::faceB;
+    return sideStratum(a.an, b.an);
+}
+
+
+//- True if warm start w (last step's minimum, tilted by the motion since)
+//  is the crossing of the two side circles, within snap of both (au =
+//  |u_A.w|, bv = |u_B.w|), and the crossed-axes candidate is the best of the
+//  closed forms
+inline bool crossingFollowed
+(
+    double au,
+    double bv,
     const Candidate& w,
     const Candidate& best,
     bool parallel,
@@ -645,7 +695,7 @@ inline bool crossingFollowed
 {
     if (parallel || best.stratum != Stratum::cross) return false;
     if (w.stratum == Stratum::cross) return true;
-    return std::abs(A.axis.dot(w.normal)) < snap && std::abs(B.axis.dot(w.normal)) < snap;
+    return au < snap && bv < snap;
 }
 
 
@@ -908,14 +958,15 @@ ContactGeometry cylinderPair
     if (warmNormal)
     {
         Candidate w = warm;
-        w.stratum = classify(A, B, w.normal);
+        const double wa = A.axis.dot(w.normal), wb = B.axis.dot(w.normal);
+        const double au = std::abs(wa), bv = std::abs(wb);
+        w.stratum = classify(A, B, w.normal, wa, wb);
         // Last step's minimum, tilted off its face / circle by the motion
         // since: a face is among the candidates; a side is followed on
         // its circle again
         const double snap = 1e-3;
         if (w.stratum == Stratum::smooth)
         {
-            const double au = std::abs(A.axis.dot(w.normal)), bv = std::abs(B.axis.dot(w.normal));
             // (near a face: its candidate above is exact, nothing to refine)
             if (au > 1.0 - 0.5*snap*snap || bv > 1.0 - 0.5*snap*snap) w.stratum = Stratum::faceA;
             else if (au < snap && au <= bv) w.stratum = Stratum::sideA;
@@ -926,7 +977,7 @@ ContactGeometry cylinderPair
         if
         (
             crossingShortcut
-         && crossingFollowed(A, B, w, best, parallel, snap)
+         && crossingFollowed(au, bv, w, best, parallel, snap)
          && optimal(A, B, d, best, gradTol)
         )
         {
@@ -1034,13 +1085,16 @@ ContactGeometry cylinderPair
     g.iterations = iterations;
 
     // ---- contact point, then onto the mid-plane of the overlap layer
-    const Eigen::Vector3d sA = A.centre + PairDepth::support(A, n);
-    const Eigen::Vector3d sB = B.centre - PairDepth::support(B, n);
+    const AxialSplit nA(A, n), nB(B, n);
+    const double nNorm = n.norm();
+    const Eigen::Vector3d sA = A.centre + PairDepth::support(A, nA, nNorm);
+    const Eigen::Vector3d sB = B.centre - PairDepth::support(B, nB, nNorm);
     Eigen::Vector3d p;
-    switch (classify(A, B, n))
+    switch (classify(nA, nB))
     {
         case Stratum::faceA:
-            if (classify(B, A, -n) == Stratum::faceA)
+            // (on B's face too: classify(B, A, -n) is faceA)
+            if (onFace(nB))
             {
                 // face on face: middle of the overlap of the two discs
                 // along their centre line
