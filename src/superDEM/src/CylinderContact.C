@@ -28,21 +28,7 @@ constexpr double pi = 3.14159265358979323846;
 //  perpendicular to it, are on a face / side of the support function
 constexpr double kinkTolerance = 1e-9;
 
-struct Cylinder
-{
-    Eigen::Vector3d centre;
-    Eigen::Vector3d axis;
-    double radius;
-    double halfLength;
-
-    explicit Cylinder(const BodyPose& P)
-    :
-        centre(P.position),
-        axis(P.rotation.col(2)),
-        radius(P.shape->a()),
-        halfLength(P.shape->c())
-    {}
-};
+using Cylinder = CylinderPose;
 
 inline double signOf(double x) { return x < 0.0 ? -1.0 : 1.0; }
 
@@ -814,7 +800,12 @@ void descentDirections
 
 ContactGeometry cylinderPlane(const BodyPose& P, const PlaneWall& w)
 {
-    const Cylinder C(P);
+    return cylinderPlane(Cylinder(P), w);
+}
+
+
+ContactGeometry cylinderPlane(const Cylinder& C, const PlaneWall& w)
+{
     const Eigen::Vector3d& nw = w.normal;
     const double c = C.axis.dot(nw);
     const Eigen::Vector3d radial = nw - c*C.axis;
@@ -868,13 +859,12 @@ inline ContactGeometry separatedGeometry(const Candidate& c, int iterations)
 template<bool crossingShortcut>
 ContactGeometry cylinderPair
 (
-    const BodyPose& PA,
-    const BodyPose& PB,
+    const Cylinder& A,
+    const Cylinder& B,
     const Eigen::Vector3d* warmNormal,
     const NarrowPhaseSettings& settings
 )
 {
-    const Cylinder A(PA), B(PB);
 
     // ---- last step's separating axis may still separate (one evaluation;
     // four of ten candidates of a bed end here, before any other set-up)
@@ -891,7 +881,7 @@ ContactGeometry cylinderPair
 
     const PairDepth D(A, B);
     const Eigen::Vector3d& d = D.centreLine();
-    const double size = PA.shape->boundingRadius() + PB.shape->boundingRadius();
+    const double size = A.boundingRadius + B.boundingRadius;
     const double gradTol = settings.tolerance*size;
 
     Candidate best;
@@ -1141,6 +1131,18 @@ ContactGeometry cylinderCylinder
     const NarrowPhaseSettings& settings
 )
 {
+    return cylinderPair<true>(Cylinder(A), Cylinder(B), warmNormal, settings);
+}
+
+
+ContactGeometry cylinderCylinder
+(
+    const Cylinder& A,
+    const Cylinder& B,
+    const Eigen::Vector3d* warmNormal,
+    const NarrowPhaseSettings& settings
+)
+{
     return cylinderPair<true>(A, B, warmNormal, settings);
 }
 
@@ -1153,7 +1155,7 @@ ContactGeometry detail::cylinderCylinderFullWarmPath
     const NarrowPhaseSettings& settings
 )
 {
-    return cylinderPair<false>(A, B, warmNormal, settings);
+    return cylinderPair<false>(Cylinder(A), Cylinder(B), warmNormal, settings);
 }
 
 } // End namespace superDEM

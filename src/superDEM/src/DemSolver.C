@@ -95,7 +95,8 @@ DemSolver::DemSolver()
     wallsBuilt_(0),
     lawCacheMaterials_(0),
     threads_(0),
-    rotationsCurrent_(false)
+    rotationsCurrent_(false),
+    allCylinders_(false)
 {}
 
 
@@ -495,7 +496,12 @@ SUPERDEM_NOINLINE void DemSolver::detectCylinderPair(ContactTask& t) const
     buildInPlace
     (
         t.geometry,
-        [&] { return cylinderCylinder(poses_[t.i], poses_[t.j], warmNormal(t), narrow_); }
+        [&]
+        {
+            return allCylinders_
+              ? cylinderCylinder(cylinders_[t.i], cylinders_[t.j], warmNormal(t), narrow_)
+              : cylinderCylinder(poses_[t.i], poses_[t.j], warmNormal(t), narrow_);
+        }
     );
     t.narrow = true;
 }
@@ -515,9 +521,15 @@ SUPERDEM_NOINLINE void DemSolver::detectWall(ContactTask& t) const
 {
     // Spheres: sphereWallContact in the serial pass
     if (system_.particleShape(t.i).isSphere()) return;
+    const PlaneWall& w = system_.walls()[t.j];
     buildInPlace
     (
-        t.geometry, [&] { return bodyPlane(poses_[t.i], system_.walls()[t.j], narrow_); }
+        t.geometry,
+        [&]
+        {
+            return allCylinders_
+              ? cylinderPlane(cylinders_[t.i], w) : bodyPlane(poses_[t.i], w, narrow_);
+        }
     );
 }
 
@@ -619,9 +631,27 @@ void DemSolver::computeForces(double dt)
         equalMEff_ = effectiveMass(massCache_[0], massCache_[0]);
         equalLaw_ = &lawCache_[p.material[0]*lawCacheMaterials_ + p.material[0]];
     }
+    // (and exact cylinders: pairs straight to detectCylinderPair, no shape
+    // lookups per pair)
+    bool allCylinders = anyNonSphere && narrow_.exactCylinders;
+    for (std::size_t s = 0; s < system_.nShapes() && allCylinders; ++s)
+    {
+        allCylinders = system_.shape(static_cast<int>(s)).isCylinder();
+    }
+    allCylinders_ = allCylinders;
     // Poses for the narrow phase: made once here, not twice per pair
+    // (cylinders: only what their paths read)
     poses_.clear();
-    if (anyNonSphere)
+    cylinders_.clear();
+    if (allCylinders)
+    {
+        cylinders_.reserve(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            cylinders_.emplace_back(BodyPose(system_.particleShape(i), p.position[i], rot_[i]));
+        }
+    }
+    else if (anyNonSphere)
     {
         poses_.reserve(n);
         for (std::size_t i = 0; i < n; ++i)
@@ -655,13 +685,6 @@ void DemSolver::computeForces(double dt)
 
     // Spheres (closed-form geometry and the law in one pass, no task)
     const bool allSpheres = !anyNonSphere;
-    // (and exact cylinders: pairs straight to detectCylinderPair, no shape
-    // lookups per pair)
-    bool allCylinders = anyNonSphere && narrow_.exactCylinders;
-    for (std::size_t s = 0; s < system_.nShapes() && allCylinders; ++s)
-    {
-        allCylinders = system_.shape(static_cast<int>(s)).isCylinder();
-    }
     auto isSphere = [&](std::size_t i)
     {
         return allSpheres || (!allCylinders && system_.particleShape(i).isSphere());

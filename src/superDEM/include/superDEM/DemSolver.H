@@ -468,6 +468,10 @@ private:
     //- True when rot_ already holds the rotations of the current
     //  orientations (advance() fills it in the drift; computeForces resets)
     bool rotationsCurrent_;
+    //- All bodies exact cylinders: their cylinder poses instead (poses_
+    //  empty)
+    bool allCylinders_;
+    std::vector<CylinderPose> cylinders_;
 };
 
 } // End namespace superDEM

@@ -106,6 +106,30 @@ struct BodyPose
 };
 
 
+//- A cylinder (Superquadric::isCylinder()) placed in the world: what the
+//  exact cylinder paths read of a BodyPose, made once per body and step
+//  (DemSolver) instead of once per pair
+struct CylinderPose
+{
+    Eigen::Vector3d centre;
+    //- Unit axis (body z in the world)
+    Eigen::Vector3d axis;
+    double radius;
+    double halfLength;
+    //- Superquadric::boundingRadius()
+    double boundingRadius;
+
+    explicit CylinderPose(const BodyPose& P)
+    :
+        centre(P.position),
+        axis(P.rotation.col(2)),
+        radius(P.shape->a()),
+        halfLength(P.shape->c()),
+        boundingRadius(P.shape->boundingRadius())
+    {}
+};
+
+
 //- Result of a narrow-phase test
 struct ContactGeometry
 {
@@ -181,6 +205,7 @@ double projectedOverlap(const BodyPose& A, const BodyPose& B, const Eigen::Vecto
 //- Cylinder (A.shape->isCylinder()) and plane: exact depth, overlap-volume
 //  centroid as the contact point
 ContactGeometry cylinderPlane(const BodyPose& A, const PlaneWall& w);
+ContactGeometry cylinderPlane(const CylinderPose& A, const PlaneWall& w);
 
 //- Two cylinders (both isCylinder()): exact depth and normal by strata,
 //  optionally warm-started
@@ -188,6 +213,13 @@ ContactGeometry cylinderCylinder
 (
     const BodyPose& A,
     const BodyPose& B,
+    const Eigen::Vector3d* warmNormal = nullptr,
+    const NarrowPhaseSettings& s = NarrowPhaseSettings()
+);
+ContactGeometry cylinderCylinder
+(
+    const CylinderPose& A,
+    const CylinderPose& B,
     const Eigen::Vector3d* warmNormal = nullptr,
     const NarrowPhaseSettings& s = NarrowPhaseSettings()
 );
