@@ -47,16 +47,18 @@ const double gaussWeight[8] =
     0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763
 };
 
-//- Circular segments of a disc of radius r cut at the relative sagittae
-//  q[k] = sagitta/r (clamped to [0, 2]) of the 8 Gauss points: areas, and
-//  first moments about the disc centre along the segment's axis (stable
-//  for small q). Three passes over the points instead of one per point:
-//  the first and the last have no calls and GCC vectorises them (the
-//  per-point arithmetic is that of a single segment, the same bits).
-inline void circularSegments(double r, double q[8], double area[8], double moment[8])
+//- Relative sagitta q = sagitta/r up to which a circular segment is
+//  summed by its series (19 in 20 of a bed's face and wall contacts:
+//  the overlap of a tilted rim or a lying side is shallow)
+constexpr double shallowSagitta = 0.1;
+
+//- Segment areas and first moments (below) at the 8 clamped sagittae q[k]:
+//  the general path. Three passes over the points instead of one per
+//  point: the first and the last have no calls and GCC vectorises them
+//  (the per-point arithmetic is that of a single segment, the same bits).
+inline void generalSegments(double r, const double q[8], double area[8], double moment[8])
 {
     double alpha[8];
-    for (int k = 0; k < 8; ++k) q[k] = std::min(2.0, std::max(0.0, q[k]));
     // half-angle alpha: cos(alpha) = 1 - q, sin(alpha) = sqrt(q (2 - q))
     for (int k = 0; k < 8; ++k) alpha[k] = 2.0*std::asin(std::sqrt(0.5*q[k]));
     for (int k = 0; k < 8; ++k)
@@ -70,6 +72,46 @@ inline void circularSegments(double r, double q[8], double area[8], double momen
         area[k] = 0.5*r*r*xMinusSin;
         moment[k] = (2.0/3.0)*r*r*r*sa*sa*sa;
     }
+}
+
+//- The same for q[k] <= shallowSagitta: x - sin x = q^(3/2) T(q) by the
+//  series of T (11 terms: the truncation is below 1e-17 relative), no libm
+//  call and no cancellation (x - 2 sa (1 - q) loses up to 1e-11 relative
+//  of the area at x = 1e-2); the moments as the general path's
+inline void shallowSegments(double r, const double q[8], double area[8], double moment[8])
+{
+    const double T[11] =
+    {
+         3.7712361663282534,     -0.565685424949238,     -0.05050762722761054,
+        -0.009820927516479826,   -0.0025110326036454104, -0.0007436519633872945,
+        -0.00024168688810087075, -8.377801793412536e-05, -3.045220717671333e-05,
+        -1.147999873725304e-05,  -4.454738640434061e-06
+    };
+    for (int k = 0; k < 8; ++k)
+    {
+        const double qk = q[k];
+        double t = T[10];
+        for (int i = 9; i >= 0; --i) t = T[i] + qk*t;
+        const double sa = std::sqrt(qk*(2.0 - qk));
+        area[k] = 0.5*r*r*(qk*std::sqrt(qk)*t);
+        moment[k] = (2.0/3.0)*r*r*r*sa*sa*sa;
+    }
+}
+
+//- Circular segments of a disc of radius r cut at the relative sagittae
+//  q[k] = sagitta/r (clamped to [0, 2]) of the 8 Gauss points: areas, and
+//  first moments about the disc centre along the segment's axis (stable
+//  for small q)
+inline void circularSegments(double r, double q[8], double area[8], double moment[8])
+{
+    double qMax = 0.0;
+    for (int k = 0; k < 8; ++k)
+    {
+        q[k] = std::min(2.0, std::max(0.0, q[k]));
+        qMax = std::max(qMax, q[k]);
+    }
+    if (qMax <= shallowSagitta) shallowSegments(r, q, area, moment);
+    else generalSegments(r, q, area, moment);
 }
 
 
@@ -1144,6 +1186,20 @@ ContactGeometry cylinderCylinder
 )
 {
     return cylinderPair<true>(A, B, warmNormal, settings);
+}
+
+
+void detail::circularSegments
+(
+    double r,
+    const double q[8],
+    bool shallow,
+    double area[8],
+    double moment[8]
+)
+{
+    if (shallow) shallowSegments(r, q, area, moment);
+    else generalSegments(r, q, area, moment);
 }
 
 

@@ -21,6 +21,19 @@ ContactGeometry cylinderCylinderFullWarmPath
     const NarrowPhaseSettings& s = NarrowPhaseSettings()
 );
 
+//- Areas and first moments of the circular segments of a disc of radius
+//  r at the relative sagittae q[k] in [0, 2] (the overlap-volume centroid's
+//  Gauss points): the series for shallow segments (every q[k] <= 0.1, as
+//  cylinderPlane takes it then) or the general path
+void circularSegments
+(
+    double r,
+    const double q[8],
+    bool shallow,
+    double area[8],
+    double moment[8]
+);
+
 } // End namespace detail
 } // End namespace superDEM
 

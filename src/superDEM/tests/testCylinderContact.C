@@ -713,3 +713,58 @@ TEST(CylinderContact, WarmSeparatedExitMatchesDepthAlongWarmNormal)
     std::printf("warm separated exits: %d of 2000 (%d warm normals of squared norm 1)\n", separated, asIs);
     EXPECT_GE(separated, 200);
 }
+
+
+// Shallow circular segments (every relative sagitta q <= 0.1, 19 in 20
+// of a bed's face and wall contacts) are summed by a series instead of the
+// general path's asin and x - sin x: both against the segment in long
+// double (x - sin x by its series where it cancels), on
+// random sets of 8 sagittae linear in the Gauss coordinate as the overlap
+// centroid makes them. The series is accurate to round-off; the general
+// path loses up to ~1e-11 of the area of the shallowest segments to the
+// cancellation, so the two agree to that.
+TEST(CylinderContact, ShallowSegmentsMatchGeneralPath)
+{
+    std::mt19937_64 gen(37);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    const double nodes[8] =
+    {
+        -0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
+         0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363
+    };
+    double worstSeries = 0.0, worstGeneral = 0.0, worstMoment = 0.0;
+    for (int k = 0; k < 20000; ++k)
+    {
+        // sagittae from qHi at one end to qLo at the other, qHi spread
+        // over decades down to 1e-8 (a lying side: nearly equal; a tilted
+        // rim: down to 0)
+        const double qHi = 0.1*std::pow(1e-7, U(gen));
+        const double qLo = k % 2 ? 0.0 : qHi*U(gen);
+        double q[8];
+        for (int i = 0; i < 8; ++i) q[i] = 0.5*(qHi + qLo) - 0.5*(qHi - qLo)*nodes[i];
+        double aS[8], mS[8], aG[8], mG[8];
+        detail::circularSegments(r, q, true, aS, mS);
+        detail::circularSegments(r, q, false, aG, mG);
+        for (int i = 0; i < 8; ++i)
+        {
+            // x - sin x, x = 2 alpha, by its series below x = 0.05 (to x^13)
+            const long double Q = q[i];
+            const long double x = 4*std::asin(std::sqrt(Q/2)), x2 = x*x;
+            const long double xMinusSin = x < 0.05L
+              ? x*x2*(1.0L/6 - x2*(1.0L/120 - x2*(1.0L/5040 - x2*(1.0L/362880 - x2/39916800.0L))))
+              : x - std::sin(x);
+            const long double exact = 0.5L*r*r*xMinusSin;
+            worstSeries = std::max(worstSeries, double(std::abs(aS[i] - exact)/exact));
+            worstGeneral = std::max(worstGeneral, double(std::abs(aG[i] - aS[i])/exact));
+            EXPECT_EQ(mS[i], mG[i]) << k;
+            worstMoment = std::max(worstMoment, std::abs(mS[i] - mG[i]));
+        }
+    }
+    std::printf
+    (
+        "shallow segments: series vs long double %.2e, general path vs series %.2e\n",
+        worstSeries, worstGeneral
+    );
+    EXPECT_LE(worstSeries, 1e-14);
+    EXPECT_LE(worstGeneral, 1e-10);
+}
