@@ -304,8 +304,7 @@ void DemSolver::applyRolling
 {
     ParticleState& p = system_.particles();
     const Eigen::Vector3d wRel = p.omega[i] - (j >= 0 ? p.omega[j] : Eigen::Vector3d::Zero());
-    double iEff = p.mode[i] == MotionMode::Free ? p.inertia[i].minCoeff() : 1e300;
-    if (j >= 0 && p.mode[j] == MotionMode::Free) iEff = std::min(iEff, p.inertia[j].minCoeff());
+    const double iEff = j >= 0 ? std::min(inertiaCache_[i], inertiaCache_[j]) : inertiaCache_[i];
     const Eigen::Vector3d M = rollingResistance
     (
         prm.rollingFriction, rEff, normalForce, wRel, 0.5*iEff, dt
@@ -592,11 +591,17 @@ void DemSolver::computeForces(double dt)
     // Radii per shape: the volume-equivalent one costs a cbrt and more
     shapeRadius_.resize(system_.nShapes());
     shapeContactRadius_.resize(system_.nShapes());
+    shapeMinHalfLength_.resize(system_.nShapes());
     for (std::size_t s = 0; s < system_.nShapes(); ++s)
     {
         shapeRadius_[s] = system_.shape(static_cast<int>(s)).boundingRadius();
         shapeContactRadius_[s] = contactRadius(system_.shape(static_cast<int>(s)));
+        shapeMinHalfLength_[s] = minHalfLength(system_.shape(static_cast<int>(s)));
     }
+    // Some pair with rolling friction: the inertia per particle it reads
+    bool rolling = false;
+    for (const HertzMindlinParameters& prm : lawCache_) rolling = rolling || prm.rollingFriction > 0.0;
+    inertiaCache_.resize(rolling ? n : 0);
     const long nl = static_cast<long>(n);
     double rMax = 0.0;
     // All particles Free, and all of one contact radius, mass and material
@@ -617,6 +622,10 @@ void DemSolver::computeForces(double dt)
         rCache_[i] = shapeRadius_[p.shape[i]];
         radiusCache_[i] = shapeContactRadius_[p.shape[i]];
         massCache_[i] = massForContact(p, i);
+        if (rolling)
+        {
+            inertiaCache_[i] = p.mode[i] == MotionMode::Free ? p.inertia[i].minCoeff() : 1e300;
+        }
         rMax = std::max(rMax, rCache_[i]);
         allFree = allFree && p.mode[i] == MotionMode::Free;
         allEqual = allEqual && radiusCache_[i] == radiusCache_[0]
@@ -703,8 +712,6 @@ void DemSolver::computeForces(double dt)
             return;
         }
         const ContactGeometry& g = t.geometry;
-        const Superquadric& si = system_.particleShape(i);
-        const Superquadric& sj = system_.particleShape(j);
         ++stats_.candidatePairs;
         // (nothing to remember without a separating box axis)
         if (t.axis >= 0) broad_.remember(t.key, t.hint, t.axis);
@@ -727,7 +734,7 @@ void DemSolver::computeForces(double dt)
         stats_.maxRelativeOverlap = std::max
         (
             stats_.maxRelativeOverlap,
-            g.overlap/std::min(minHalfLength(si), minHalfLength(sj))
+            g.overlap/std::min(shapeMinHalfLength_[p.shape[i]], shapeMinHalfLength_[p.shape[j]])
         );
         applyContact(t, false, rec, dt);
     };
@@ -744,7 +751,7 @@ void DemSolver::computeForces(double dt)
         ++stats_.wallContacts;
         stats_.maxRelativeOverlap = std::max
         (
-            stats_.maxRelativeOverlap, g.overlap/minHalfLength(system_.particleShape(t.i))
+            stats_.maxRelativeOverlap, g.overlap/shapeMinHalfLength_[p.shape[t.i]]
         );
         applyContact(t, true, rec, dt);
     };
@@ -785,7 +792,7 @@ void DemSolver::computeForces(double dt)
         {
             pairTasks_.push_back(makeTask(k, i, j, pairKey(i, j)));
         }
-        else if (isSphere(i) && isSphere(j))
+        else if (!allCylinders && isSphere(i) && isSphere(j))
         {
             sphereSphereContact(i, j, d, distSqr, pairHistory_.recs[k], dt);
         }

@@ -408,13 +408,18 @@ private:
     std::vector<double> radiusCache_;
     //- Mass per particle as the contacts see it (-1: infinite, not Free)
     std::vector<double> massCache_;
+    //- Smallest principal moment per particle as the rolling torque sees
+    //  it (1e300: not Free); filled only when some pair rolls
+    std::vector<double> inertiaCache_;
     //- Gravity and buoyancy (m - rho_f V) g per particle (advance())
     std::vector<Eigen::Vector3d> weight_;
     //- Integrator::freeIsotropic per particle (advance())
     std::vector<char> isotropic_;
-    //- Bounding and contact radius per shape (filled per evaluation)
+    //- Bounding and contact radius and smallest half-axis per shape
+    //  (filled per evaluation)
     std::vector<double> shapeRadius_;
     std::vector<double> shapeContactRadius_;
+    std::vector<double> shapeMinHalfLength_;
 
     //- Verlet list: positions at the last neighbour build and its skin;
     //  the list is rebuilt once a particle has moved skin/2 (pairs are
