@@ -373,8 +373,9 @@ inline double segmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& q
 
 //- The sub-gradient part of cylinder O at n that is free on a kink: the
 //  axial half-segment (O's side is along n) and the radial disc radius
-//  (O's face is along n)
-inline void supportSet
+//  (O's face is along n). False if neither (both zero: O's deepest set is
+//  the point fixedPart).
+inline bool supportSet
 (
     const Cylinder& O,
     const Eigen::Vector3d& n,
@@ -393,6 +394,7 @@ inline void supportSet
     else axialFree = O.halfLength*O.axis;
     if (rho > kinkTolerance) fixedPart += (O.radius/rho)*radial;
     else radialFree = O.radius;
+    return !(std::abs(an) > kinkTolerance && rho > kinkTolerance);
 }
 
 
@@ -434,13 +436,16 @@ bool optimal
     const Cylinder& O = onA ? B : A;
     Eigen::Vector3d fixedPart, axialFree;
     double radialFree;
-    supportSet(O, n, fixedPart, axialFree, radialFree);
+    // (no free part, the common case: the terms of the free parts below
+    // are zeros, and left out)
+    const bool free = supportSet(O, n, fixedPart, axialFree, radialFree);
     const Eigen::Vector3d rest = fixedPart - d;
     if (stratum == Stratum::faceA || stratum == Stratum::faceB)
     {
         // P's face disc (radius r_P) must contain the tangential part of
         // the other's deepest set (a point, a segment or a disc)
         const Eigen::Vector3d p = rest - n.dot(rest)*n;
+        if (!free) return p.norm() <= P.radius + slack;
         const Eigen::Vector3d q = axialFree - n.dot(axialFree)*n;
         return segmentDistance(p, q) <= P.radius + radialFree + slack;
     }
@@ -450,6 +455,7 @@ bool optimal
     if (std::abs(tau.dot(rest)) > radialFree + gradTol) return false;
     // ... and P's generator (axial half-length l_P) reaches the other's set
     const double p = P.axis.dot(rest);
+    if (!free) return std::abs(p) <= P.halfLength + slack;
     const double q = std::abs(P.axis.dot(axialFree)) + radialFree*std::sqrt(
         std::max(0.0, 1.0 - std::pow(P.axis.dot(O.axis), 2)));
     return std::max(0.0, std::abs(p) - q) <= P.halfLength + slack;
