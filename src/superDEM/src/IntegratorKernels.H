@@ -107,6 +107,12 @@ SUPERDEM_INTEGRATOR_INLINE int freeRotationWith
 
     // Implicit midpoint: pi1 = pi0 + dt * pim x (I^-1 pim), pim = (pi0+pi1)/2
     Eigen::Vector3d pi1 = pi0 + dt*pi0.cross(pi0.cwiseQuotient(I));
+    // The iteration contracts by a constant factor (~ dt |omega|): it also
+    // stops when the next change, change^2/last by that factor, would be
+    // below the tolerance (in a bed one iteration instead of two, the last
+    // of which changed pi1 by round-off only)
+    const double tolerance = 1e-16*scale;
+    double last = (pi1 - pi0).norm();
     int it = 0;
     for (; it < 100; ++it)
     {
@@ -114,7 +120,8 @@ SUPERDEM_INTEGRATOR_INLINE int freeRotationWith
         const Eigen::Vector3d next = pi0 + dt*pim.cross(pim.cwiseQuotient(I));
         const double change = (next - pi1).norm();
         pi1 = next;
-        if (change <= 1e-16*scale) break;
+        if (change <= tolerance || change*change <= tolerance*last) break;
+        last = change;
     }
     const Eigen::Vector3d wm = (0.5*(pi0 + pi1)).cwiseQuotient(I);
 
