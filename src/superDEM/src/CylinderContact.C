@@ -101,16 +101,12 @@ inline void shallowSegments(double r, const double q[8], double area[8], double 
 //- Circular segments of a disc of radius r cut at the relative sagittae
 //  q[k] = sagitta/r (clamped to [0, 2]) of the 8 Gauss points: areas, and
 //  first moments about the disc centre along the segment's axis (stable
-//  for small q)
+//  for small q). The q[k] are linear in the Gauss coordinate: the largest
+//  is at an end.
 inline void circularSegments(double r, double q[8], double area[8], double moment[8])
 {
-    double qMax = 0.0;
-    for (int k = 0; k < 8; ++k)
-    {
-        q[k] = std::min(2.0, std::max(0.0, q[k]));
-        qMax = std::max(qMax, q[k]);
-    }
-    if (qMax <= shallowSagitta) shallowSegments(r, q, area, moment);
+    for (int k = 0; k < 8; ++k) q[k] = std::min(2.0, std::max(0.0, q[k]));
+    if (std::max(q[0], q[7]) <= shallowSagitta) shallowSegments(r, q, area, moment);
     else generalSegments(r, q, area, moment);
 }
 

@@ -22,9 +22,9 @@ ContactGeometry cylinderCylinderFullWarmPath
 );
 
 //- Areas and first moments of the circular segments of a disc of radius
-//  r at the relative sagittae q[k] in [0, 2] (the overlap-volume centroid's
-//  Gauss points): the series for shallow segments (every q[k] <= 0.1, as
-//  cylinderPlane takes it then) or the general path
+//  r at the relative sagittae q[k] in [0, 2], linear in k (the overlap-
+//  volume centroid's Gauss points): the series for shallow segments
+//  (every q[k] <= 0.1, as cylinderPlane takes it then) or the general path
 void circularSegments
 (
     double r,
