@@ -58,11 +58,11 @@ SUPERDEM_INTEGRATOR_INLINE void kickWith
         return;
     }
     p.velocity[i] += (h/p.mass[i])*F;
-    // Angular momentum kick in the body frame: I dw_b = h R^T T
+    // Angular momentum kick in the body frame, I dw_b = h R^T T, added to
+    // omega in the world (R dw_b): turning omega into the body frame and
+    // back, R (R^T omega + dw_b), is the same to round-off and a product more
     const Eigen::Matrix3d& R = rotation();
-    Eigen::Vector3d wb = R.transpose()*p.omega[i];
-    wb += (h*(R.transpose()*T)).cwiseQuotient(p.inertia[i]);
-    p.omega[i] = R*wb;
+    p.omega[i] += R*(h*(R.transpose()*T)).cwiseQuotient(p.inertia[i]);
 }
 
 } // anonymous namespace
