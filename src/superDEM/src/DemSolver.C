@@ -704,7 +704,7 @@ void DemSolver::computeForces(double dt)
     {
         const std::size_t i = t.i, j = t.j;
         ContactRecord& rec = pairHistory_.recs[t.index];
-        if (isSphere(i) && isSphere(j))
+        if (!allCylinders && isSphere(i) && isSphere(j))
         {
             // (d and its square as the candidate loop makes them)
             const Eigen::Vector3d d = p.position[j] - p.position[i];
