@@ -24,6 +24,15 @@ namespace
 
 constexpr double pi = 3.14159265358979323846;
 
+// Inlined into every caller: PairDepth::value with its gradient, a few
+// times per pair in the descent loops (GCC kept it out of line, and the
+// calls and the spills around them were 2 % of a cylinder bed's step)
+#if defined(__GNUC__)
+#define SUPERDEM_CYLINDER_INLINE __attribute__((always_inline)) inline
+#else
+#define SUPERDEM_CYLINDER_INLINE inline
+#endif
+
 //- Directions closer than this (in radians) to an axis, or to the plane
 //  perpendicular to it, are on a face / side of the support function
 constexpr double kinkTolerance = 1e-9;
@@ -244,7 +253,7 @@ public:
     //  support functions, not n.G: next to a face direction the radial
     //  unit vector is round-off, and so is n.G. Keeps the rim directions
     //  for curvature() at the same n.
-    double value(const Eigen::Vector3d& n, Eigen::Vector3d& G) const
+    SUPERDEM_CYLINDER_INLINE double value(const Eigen::Vector3d& n, Eigen::Vector3d& G) const
     {
         const double f = local(A_, n, localA_) + local(B_, n, localB_) - n.dot(d_);
         G = localA_.sigma + localB_.sigma - d_;
@@ -681,7 +690,7 @@ inline Stratum sideStratum(double au, double bv)
 }
 
 //- Stratum of a unit normal n for the pair, given au = u_A.n, bv = u_B.n
-Stratum classify
+inline Stratum classify
 (
     const Cylinder& A,
     const Cylinder& B,
@@ -695,7 +704,7 @@ Stratum classify
     return sideStratum(au, bv);
 }
 
-Stratum classify(const Cylinder& A, const Cylinder& B, const Eigen::Vector3d& n)
+inline Stratum classify(const Cylinder& A, const Cylinder& B, const Eigen::Vector3d& n)
 {
     return classify(A, B, n, A.axis.dot(n), B.axis.dot(n));
 }
