@@ -511,7 +511,11 @@ const Eigen::Vector3d* DemSolver::warmNormal(const ContactTask& t) const
     // The history is only read here; it changes in the serial pass
     // (a zero normal: the record was a sphere pair's until a shape changed)
     const ContactRecord& found = pairHistory_.recs[t.index];
-    return live(found) && !found.normal.isZero(0.0) ? &found.normal : nullptr;
+    // (three compares: isZero(0.0) makes the absolute values and their
+    // maximum first)
+    const Eigen::Vector3d& n = found.normal;
+    const bool zero = n.x() == 0.0 && n.y() == 0.0 && n.z() == 0.0;
+    return live(found) && !zero ? &found.normal : nullptr;
 }
 
 
