@@ -24,25 +24,20 @@ namespace
 
 constexpr double pi = 3.14159265358979323846;
 
+// Inlined into every caller: PairDepth::value with its gradient, a few
+// times per pair in the descent loops (GCC kept it out of line, and the
+// calls and the spills around them were 2 % of a cylinder bed's step)
+#if defined(__GNUC__)
+#define SUPERDEM_CYLINDER_INLINE __attribute__((always_inline)) inline
+#else
+#define SUPERDEM_CYLINDER_INLINE inline
+#endif
+
 //- Directions closer than this (in radians) to an axis, or to the plane
 //  perpendicular to it, are on a face / side of the support function
 constexpr double kinkTolerance = 1e-9;
 
-struct Cylinder
-{
-    Eigen::Vector3d centre;
-    Eigen::Vector3d axis;
-    double radius;
-    double halfLength;
-
-    explicit Cylinder(const BodyPose& P)
-    :
-        centre(P.position),
-        axis(P.rotation.col(2)),
-        radius(P.shape->a()),
-        halfLength(P.shape->c())
-    {}
-};
+using Cylinder = CylinderPose;
 
 inline double signOf(double x) { return x < 0.0 ? -1.0 : 1.0; }
 
@@ -61,16 +56,18 @@ const double gaussWeight[8] =
     0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763
 };
 
-//- Circular segments of a disc of radius r cut at the relative sagittae
-//  q[k] = sagitta/r (clamped to [0, 2]) of the 8 Gauss points: areas, and
-//  first moments about the disc centre along the segment's axis (stable
-//  for small q). Three passes over the points instead of one per point:
-//  the first and the last have no calls and GCC vectorises them (the
-//  per-point arithmetic is that of a single segment, the same bits).
-inline void circularSegments(double r, double q[8], double area[8], double moment[8])
+//- Relative sagitta q = sagitta/r up to which a circular segment is
+//  summed by its series (19 in 20 of a bed's face and wall contacts:
+//  the overlap of a tilted rim or a lying side is shallow)
+constexpr double shallowSagitta = 0.1;
+
+//- Segment areas and first moments (below) at the 8 clamped sagittae q[k]:
+//  the general path. Three passes over the points instead of one per
+//  point: the first and the last have no calls and GCC vectorises them
+//  (the per-point arithmetic is that of a single segment, the same bits).
+inline void generalSegments(double r, const double q[8], double area[8], double moment[8])
 {
     double alpha[8];
-    for (int k = 0; k < 8; ++k) q[k] = std::min(2.0, std::max(0.0, q[k]));
     // half-angle alpha: cos(alpha) = 1 - q, sin(alpha) = sqrt(q (2 - q))
     for (int k = 0; k < 8; ++k) alpha[k] = 2.0*std::asin(std::sqrt(0.5*q[k]));
     for (int k = 0; k < 8; ++k)
@@ -84,6 +81,42 @@ inline void circularSegments(double r, double q[8], double area[8], double momen
         area[k] = 0.5*r*r*xMinusSin;
         moment[k] = (2.0/3.0)*r*r*r*sa*sa*sa;
     }
+}
+
+//- The same for q[k] <= shallowSagitta: x - sin x = q^(3/2) T(q) by the
+//  series of T (11 terms: the truncation is below 1e-17 relative), no libm
+//  call and no cancellation (x - 2 sa (1 - q) loses up to 1e-11 relative
+//  of the area at x = 1e-2); the moments as the general path's
+inline void shallowSegments(double r, const double q[8], double area[8], double moment[8])
+{
+    const double T[11] =
+    {
+         3.7712361663282534,     -0.565685424949238,     -0.05050762722761054,
+        -0.009820927516479826,   -0.0025110326036454104, -0.0007436519633872945,
+        -0.00024168688810087075, -8.377801793412536e-05, -3.045220717671333e-05,
+        -1.147999873725304e-05,  -4.454738640434061e-06
+    };
+    for (int k = 0; k < 8; ++k)
+    {
+        const double qk = q[k];
+        double t = T[10];
+        for (int i = 9; i >= 0; --i) t = T[i] + qk*t;
+        const double sa = std::sqrt(qk*(2.0 - qk));
+        area[k] = 0.5*r*r*(qk*std::sqrt(qk)*t);
+        moment[k] = (2.0/3.0)*r*r*r*sa*sa*sa;
+    }
+}
+
+//- Circular segments of a disc of radius r cut at the relative sagittae
+//  q[k] = sagitta/r (clamped to [0, 2]) of the 8 Gauss points: areas, and
+//  first moments about the disc centre along the segment's axis (stable
+//  for small q). The q[k] are linear in the Gauss coordinate: the largest
+//  is at an end.
+inline void circularSegments(double r, double q[8], double area[8], double moment[8])
+{
+    for (int k = 0; k < 8; ++k) q[k] = std::min(2.0, std::max(0.0, q[k]));
+    if (std::max(q[0], q[7]) <= shallowSagitta) shallowSegments(r, q, area, moment);
+    else generalSegments(r, q, area, moment);
 }
 
 
@@ -161,6 +194,21 @@ bool overlapCentroid
 
 // * * * * * * * * * * * * * * * Cylinder pair * * * * * * * * * * * * * * //
 
+//- Cylinder C at a unit normal n: u.n, and n - (u.n) u with its norm (what
+//  the support point and the stratum of n both need)
+struct AxialSplit
+{
+    double an;
+    Eigen::Vector3d radial;
+    double rho;
+
+    AxialSplit(const Cylinder& C, const Eigen::Vector3d& n)
+    :
+        an(C.axis.dot(n)), radial(n - an*C.axis), rho(radial.norm())
+    {}
+};
+
+
 //- The depth function of a cylinder pair and its derivatives
 class PairDepth
 {
@@ -205,7 +253,7 @@ public:
     //  support functions, not n.G: next to a face direction the radial
     //  unit vector is round-off, and so is n.G. Keeps the rim directions
     //  for curvature() at the same n.
-    double value(const Eigen::Vector3d& n, Eigen::Vector3d& G) const
+    SUPERDEM_CYLINDER_INLINE double value(const Eigen::Vector3d& n, Eigen::Vector3d& G) const
     {
         const double f = local(A_, n, localA_) + local(B_, n, localB_) - n.dot(d_);
         G = localA_.sigma + localB_.sigma - d_;
@@ -234,13 +282,16 @@ public:
     //- Centred support of C along n (n need not be unit)
     static Eigen::Vector3d support(const Cylinder& C, const Eigen::Vector3d& n)
     {
-        const double an = C.axis.dot(n);
-        const Eigen::Vector3d radial = n - an*C.axis;
-        const double rn = radial.norm();
-        Eigen::Vector3d s = (an < 0.0 ? -C.halfLength : C.halfLength)*C.axis;
+        return support(C, AxialSplit(C, n), n.norm());
+    }
+
+    //- The same from the split of n (of norm nNorm)
+    static Eigen::Vector3d support(const Cylinder& C, const AxialSplit& n, double nNorm)
+    {
+        Eigen::Vector3d s = (n.an < 0.0 ? -C.halfLength : C.halfLength)*C.axis;
         // Along the axis (to round-off) the face centre, a valid support
         // point; the rim direction would be noise
-        if (rn > 1e-12*n.norm()) s += (C.radius/rn)*radial;
+        if (n.rho > 1e-12*nNorm) s += (C.radius/n.rho)*n.radial;
         return s;
     }
 
@@ -327,8 +378,9 @@ inline double segmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& q
 
 //- The sub-gradient part of cylinder O at n that is free on a kink: the
 //  axial half-segment (O's side is along n) and the radial disc radius
-//  (O's face is along n)
-inline void supportSet
+//  (O's face is along n). False if neither (both zero: O's deepest set is
+//  the point fixedPart).
+inline bool supportSet
 (
     const Cylinder& O,
     const Eigen::Vector3d& n,
@@ -347,6 +399,7 @@ inline void supportSet
     else axialFree = O.halfLength*O.axis;
     if (rho > kinkTolerance) fixedPart += (O.radius/rho)*radial;
     else radialFree = O.radius;
+    return !(std::abs(an) > kinkTolerance && rho > kinkTolerance);
 }
 
 
@@ -388,13 +441,16 @@ bool optimal
     const Cylinder& O = onA ? B : A;
     Eigen::Vector3d fixedPart, axialFree;
     double radialFree;
-    supportSet(O, n, fixedPart, axialFree, radialFree);
+    // (no free part, the common case: the terms of the free parts below
+    // are zeros, and left out)
+    const bool free = supportSet(O, n, fixedPart, axialFree, radialFree);
     const Eigen::Vector3d rest = fixedPart - d;
     if (stratum == Stratum::faceA || stratum == Stratum::faceB)
     {
         // P's face disc (radius r_P) must contain the tangential part of
         // the other's deepest set (a point, a segment or a disc)
         const Eigen::Vector3d p = rest - n.dot(rest)*n;
+        if (!free) return p.norm() <= P.radius + slack;
         const Eigen::Vector3d q = axialFree - n.dot(axialFree)*n;
         return segmentDistance(p, q) <= P.radius + radialFree + slack;
     }
@@ -404,6 +460,7 @@ bool optimal
     if (std::abs(tau.dot(rest)) > radialFree + gradTol) return false;
     // ... and P's generator (axial half-length l_P) reaches the other's set
     const double p = P.axis.dot(rest);
+    if (!free) return std::abs(p) <= P.halfLength + slack;
     const double q = std::abs(P.axis.dot(axialFree)) + radialFree*std::sqrt(
         std::max(0.0, 1.0 - std::pow(P.axis.dot(O.axis), 2)));
     return std::max(0.0, std::abs(p) - q) <= P.halfLength + slack;
@@ -615,12 +672,15 @@ inline bool onFace(const Eigen::Vector3d& u, double un, const Eigen::Vector3d& n
     return std::abs(un) > 0.5 && (n - un*u).norm() <= kinkTolerance;
 }
 
-//- Stratum of a unit normal n for the pair
-Stratum classify(const Cylinder& A, const Cylinder& B, const Eigen::Vector3d& n)
+//- The same from the split of n
+inline bool onFace(const AxialSplit& n)
 {
-    const double au = A.axis.dot(n), bv = B.axis.dot(n);
-    if (onFace(A.axis, au, n)) return Stratum::faceA;
-    if (onFace(B.axis, bv, n)) return Stratum::faceB;
+    return std::abs(n.an) > 0.5 && n.rho <= kinkTolerance;
+}
+
+//- Stratum of a normal on neither face, from u_A.n and u_B.n
+inline Stratum sideStratum(double au, double bv)
+{
     const bool sideA = std::abs(au) <= kinkTolerance;
     const bool sideB = std::abs(bv) <= kinkTolerance;
     if (sideA && sideB) return Stratum::cross;
@@ -629,14 +689,43 @@ Stratum classify(const Cylinder& A, const Cylinder& B, const Eigen::Vector3d& n)
     return Stratum::smooth;
 }
 
-
-//- True if warm start w (last step's minimum, tilted by the motion since)
-//  is the crossing of the two side circles, within snap of both, and the
-//  crossed-axes candidate is the best of the closed forms
-inline bool crossingFollowed
+//- Stratum of a unit normal n for the pair, given au = u_A.n, bv = u_B.n
+inline Stratum classify
 (
     const Cylinder& A,
     const Cylinder& B,
+    const Eigen::Vector3d& n,
+    double au,
+    double bv
+)
+{
+    if (onFace(A.axis, au, n)) return Stratum::faceA;
+    if (onFace(B.axis, bv, n)) return Stratum::faceB;
+    return sideStratum(au, bv);
+}
+
+inline Stratum classify(const Cylinder& A, const Cylinder& B, const Eigen::Vector3d& n)
+{
+    return classify(A, B, n, A.axis.dot(n), B.axis.dot(n));
+}
+
+//- The same from the splits of n for A and B
+inline Stratum classify(const AxialSplit& a, const AxialSplit& b)
+{
+    if (onFace(a)) return Stratum::faceA;
+    if (onFace(b)) return Stratum::faceB;
+    return sideStratum(a.an, b.an);
+}
+
+
+//- True if warm start w (last step's minimum, tilted by the motion since)
+//  is the crossing of the two side circles, within snap of both (au =
+//  |u_A.w|, bv = |u_B.w|), and the crossed-axes candidate is the best of the
+//  closed forms
+inline bool crossingFollowed
+(
+    double au,
+    double bv,
     const Candidate& w,
     const Candidate& best,
     bool parallel,
@@ -645,7 +734,7 @@ inline bool crossingFollowed
 {
     if (parallel || best.stratum != Stratum::cross) return false;
     if (w.stratum == Stratum::cross) return true;
-    return std::abs(A.axis.dot(w.normal)) < snap && std::abs(B.axis.dot(w.normal)) < snap;
+    return au < snap && bv < snap;
 }
 
 
@@ -764,7 +853,12 @@ void descentDirections
 
 ContactGeometry cylinderPlane(const BodyPose& P, const PlaneWall& w)
 {
-    const Cylinder C(P);
+    return cylinderPlane(Cylinder(P), w);
+}
+
+
+ContactGeometry cylinderPlane(const Cylinder& C, const PlaneWall& w)
+{
     const Eigen::Vector3d& nw = w.normal;
     const double c = C.axis.dot(nw);
     const Eigen::Vector3d radial = nw - c*C.axis;
@@ -818,13 +912,12 @@ inline ContactGeometry separatedGeometry(const Candidate& c, int iterations)
 template<bool crossingShortcut>
 ContactGeometry cylinderPair
 (
-    const BodyPose& PA,
-    const BodyPose& PB,
+    const Cylinder& A,
+    const Cylinder& B,
     const Eigen::Vector3d* warmNormal,
     const NarrowPhaseSettings& settings
 )
 {
-    const Cylinder A(PA), B(PB);
 
     // ---- last step's separating axis may still separate (one evaluation;
     // four of ten candidates of a bed end here, before any other set-up)
@@ -841,7 +934,7 @@ ContactGeometry cylinderPair
 
     const PairDepth D(A, B);
     const Eigen::Vector3d& d = D.centreLine();
-    const double size = PA.shape->boundingRadius() + PB.shape->boundingRadius();
+    const double size = A.boundingRadius + B.boundingRadius;
     const double gradTol = settings.tolerance*size;
 
     Candidate best;
@@ -908,14 +1001,15 @@ ContactGeometry cylinderPair
     if (warmNormal)
     {
         Candidate w = warm;
-        w.stratum = classify(A, B, w.normal);
+        const double wa = A.axis.dot(w.normal), wb = B.axis.dot(w.normal);
+        const double au = std::abs(wa), bv = std::abs(wb);
+        w.stratum = classify(A, B, w.normal, wa, wb);
         // Last step's minimum, tilted off its face / circle by the motion
         // since: a face is among the candidates; a side is followed on
         // its circle again
         const double snap = 1e-3;
         if (w.stratum == Stratum::smooth)
         {
-            const double au = std::abs(A.axis.dot(w.normal)), bv = std::abs(B.axis.dot(w.normal));
             // (near a face: its candidate above is exact, nothing to refine)
             if (au > 1.0 - 0.5*snap*snap || bv > 1.0 - 0.5*snap*snap) w.stratum = Stratum::faceA;
             else if (au < snap && au <= bv) w.stratum = Stratum::sideA;
@@ -926,7 +1020,7 @@ ContactGeometry cylinderPair
         if
         (
             crossingShortcut
-         && crossingFollowed(A, B, w, best, parallel, snap)
+         && crossingFollowed(au, bv, w, best, parallel, snap)
          && optimal(A, B, d, best, gradTol)
         )
         {
@@ -1034,13 +1128,16 @@ ContactGeometry cylinderPair
     g.iterations = iterations;
 
     // ---- contact point, then onto the mid-plane of the overlap layer
-    const Eigen::Vector3d sA = A.centre + PairDepth::support(A, n);
-    const Eigen::Vector3d sB = B.centre - PairDepth::support(B, n);
+    const AxialSplit nA(A, n), nB(B, n);
+    const double nNorm = n.norm();
+    const Eigen::Vector3d sA = A.centre + PairDepth::support(A, nA, nNorm);
+    const Eigen::Vector3d sB = B.centre - PairDepth::support(B, nB, nNorm);
     Eigen::Vector3d p;
-    switch (classify(A, B, n))
+    switch (classify(nA, nB))
     {
         case Stratum::faceA:
-            if (classify(B, A, -n) == Stratum::faceA)
+            // (on B's face too: classify(B, A, -n) is faceA)
+            if (onFace(nB))
             {
                 // face on face: middle of the overlap of the two discs
                 // along their centre line
@@ -1087,7 +1184,33 @@ ContactGeometry cylinderCylinder
     const NarrowPhaseSettings& settings
 )
 {
+    return cylinderPair<true>(Cylinder(A), Cylinder(B), warmNormal, settings);
+}
+
+
+ContactGeometry cylinderCylinder
+(
+    const Cylinder& A,
+    const Cylinder& B,
+    const Eigen::Vector3d* warmNormal,
+    const NarrowPhaseSettings& settings
+)
+{
     return cylinderPair<true>(A, B, warmNormal, settings);
+}
+
+
+void detail::circularSegments
+(
+    double r,
+    const double q[8],
+    bool shallow,
+    double area[8],
+    double moment[8]
+)
+{
+    if (shallow) shallowSegments(r, q, area, moment);
+    else generalSegments(r, q, area, moment);
 }
 
 
@@ -1099,7 +1222,7 @@ ContactGeometry detail::cylinderCylinderFullWarmPath
     const NarrowPhaseSettings& settings
 )
 {
-    return cylinderPair<false>(A, B, warmNormal, settings);
+    return cylinderPair<false>(Cylinder(A), Cylinder(B), warmNormal, settings);
 }
 
 } // End namespace superDEM

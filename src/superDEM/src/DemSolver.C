@@ -95,7 +95,8 @@ DemSolver::DemSolver()
     wallsBuilt_(0),
     lawCacheMaterials_(0),
     threads_(0),
-    rotationsCurrent_(false)
+    rotationsCurrent_(false),
+    allCylinders_(false)
 {}
 
 
@@ -303,8 +304,7 @@ void DemSolver::applyRolling
 {
     ParticleState& p = system_.particles();
     const Eigen::Vector3d wRel = p.omega[i] - (j >= 0 ? p.omega[j] : Eigen::Vector3d::Zero());
-    double iEff = p.mode[i] == MotionMode::Free ? p.inertia[i].minCoeff() : 1e300;
-    if (j >= 0 && p.mode[j] == MotionMode::Free) iEff = std::min(iEff, p.inertia[j].minCoeff());
+    const double iEff = j >= 0 ? std::min(inertiaCache_[i], inertiaCache_[j]) : inertiaCache_[i];
     const Eigen::Vector3d M = rollingResistance
     (
         prm.rollingFriction, rEff, normalForce, wRel, 0.5*iEff, dt
@@ -495,7 +495,12 @@ SUPERDEM_NOINLINE void DemSolver::detectCylinderPair(ContactTask& t) const
     buildInPlace
     (
         t.geometry,
-        [&] { return cylinderCylinder(poses_[t.i], poses_[t.j], warmNormal(t), narrow_); }
+        [&]
+        {
+            return allCylinders_
+              ? cylinderCylinder(cylinders_[t.i], cylinders_[t.j], warmNormal(t), narrow_)
+              : cylinderCylinder(poses_[t.i], poses_[t.j], warmNormal(t), narrow_);
+        }
     );
     t.narrow = true;
 }
@@ -506,7 +511,11 @@ const Eigen::Vector3d* DemSolver::warmNormal(const ContactTask& t) const
     // The history is only read here; it changes in the serial pass
     // (a zero normal: the record was a sphere pair's until a shape changed)
     const ContactRecord& found = pairHistory_.recs[t.index];
-    return live(found) && !found.normal.isZero(0.0) ? &found.normal : nullptr;
+    // (three compares: isZero(0.0) makes the absolute values and their
+    // maximum first)
+    const Eigen::Vector3d& n = found.normal;
+    const bool zero = n.x() == 0.0 && n.y() == 0.0 && n.z() == 0.0;
+    return live(found) && !zero ? &found.normal : nullptr;
 }
 
 
@@ -515,9 +524,15 @@ SUPERDEM_NOINLINE void DemSolver::detectWall(ContactTask& t) const
 {
     // Spheres: sphereWallContact in the serial pass
     if (system_.particleShape(t.i).isSphere()) return;
+    const PlaneWall& w = system_.walls()[t.j];
     buildInPlace
     (
-        t.geometry, [&] { return bodyPlane(poses_[t.i], system_.walls()[t.j], narrow_); }
+        t.geometry,
+        [&]
+        {
+            return allCylinders_
+              ? cylinderPlane(cylinders_[t.i], w) : bodyPlane(poses_[t.i], w, narrow_);
+        }
     );
 }
 
@@ -580,11 +595,17 @@ void DemSolver::computeForces(double dt)
     // Radii per shape: the volume-equivalent one costs a cbrt and more
     shapeRadius_.resize(system_.nShapes());
     shapeContactRadius_.resize(system_.nShapes());
+    shapeMinHalfLength_.resize(system_.nShapes());
     for (std::size_t s = 0; s < system_.nShapes(); ++s)
     {
         shapeRadius_[s] = system_.shape(static_cast<int>(s)).boundingRadius();
         shapeContactRadius_[s] = contactRadius(system_.shape(static_cast<int>(s)));
+        shapeMinHalfLength_[s] = minHalfLength(system_.shape(static_cast<int>(s)));
     }
+    // Some pair with rolling friction: the inertia per particle it reads
+    bool rolling = false;
+    for (const HertzMindlinParameters& prm : lawCache_) rolling = rolling || prm.rollingFriction > 0.0;
+    inertiaCache_.resize(rolling ? n : 0);
     const long nl = static_cast<long>(n);
     double rMax = 0.0;
     // All particles Free, and all of one contact radius, mass and material
@@ -605,6 +626,10 @@ void DemSolver::computeForces(double dt)
         rCache_[i] = shapeRadius_[p.shape[i]];
         radiusCache_[i] = shapeContactRadius_[p.shape[i]];
         massCache_[i] = massForContact(p, i);
+        if (rolling)
+        {
+            inertiaCache_[i] = p.mode[i] == MotionMode::Free ? p.inertia[i].minCoeff() : 1e300;
+        }
         rMax = std::max(rMax, rCache_[i]);
         allFree = allFree && p.mode[i] == MotionMode::Free;
         allEqual = allEqual && radiusCache_[i] == radiusCache_[0]
@@ -619,9 +644,27 @@ void DemSolver::computeForces(double dt)
         equalMEff_ = effectiveMass(massCache_[0], massCache_[0]);
         equalLaw_ = &lawCache_[p.material[0]*lawCacheMaterials_ + p.material[0]];
     }
+    // (and exact cylinders: pairs straight to detectCylinderPair, no shape
+    // lookups per pair)
+    bool allCylinders = anyNonSphere && narrow_.exactCylinders;
+    for (std::size_t s = 0; s < system_.nShapes() && allCylinders; ++s)
+    {
+        allCylinders = system_.shape(static_cast<int>(s)).isCylinder();
+    }
+    allCylinders_ = allCylinders;
     // Poses for the narrow phase: made once here, not twice per pair
+    // (cylinders: only what their paths read)
     poses_.clear();
-    if (anyNonSphere)
+    cylinders_.clear();
+    if (allCylinders)
+    {
+        cylinders_.reserve(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            cylinders_.emplace_back(BodyPose(system_.particleShape(i), p.position[i], rot_[i]));
+        }
+    }
+    else if (anyNonSphere)
     {
         poses_.reserve(n);
         for (std::size_t i = 0; i < n; ++i)
@@ -655,13 +698,6 @@ void DemSolver::computeForces(double dt)
 
     // Spheres (closed-form geometry and the law in one pass, no task)
     const bool allSpheres = !anyNonSphere;
-    // (and exact cylinders: pairs straight to detectCylinderPair, no shape
-    // lookups per pair)
-    bool allCylinders = anyNonSphere && narrow_.exactCylinders;
-    for (std::size_t s = 0; s < system_.nShapes() && allCylinders; ++s)
-    {
-        allCylinders = system_.shape(static_cast<int>(s)).isCylinder();
-    }
     auto isSphere = [&](std::size_t i)
     {
         return allSpheres || (!allCylinders && system_.particleShape(i).isSphere());
@@ -672,7 +708,7 @@ void DemSolver::computeForces(double dt)
     {
         const std::size_t i = t.i, j = t.j;
         ContactRecord& rec = pairHistory_.recs[t.index];
-        if (isSphere(i) && isSphere(j))
+        if (!allCylinders && isSphere(i) && isSphere(j))
         {
             // (d and its square as the candidate loop makes them)
             const Eigen::Vector3d d = p.position[j] - p.position[i];
@@ -680,8 +716,6 @@ void DemSolver::computeForces(double dt)
             return;
         }
         const ContactGeometry& g = t.geometry;
-        const Superquadric& si = system_.particleShape(i);
-        const Superquadric& sj = system_.particleShape(j);
         ++stats_.candidatePairs;
         // (nothing to remember without a separating box axis)
         if (t.axis >= 0) broad_.remember(t.key, t.hint, t.axis);
@@ -704,7 +738,7 @@ void DemSolver::computeForces(double dt)
         stats_.maxRelativeOverlap = std::max
         (
             stats_.maxRelativeOverlap,
-            g.overlap/std::min(minHalfLength(si), minHalfLength(sj))
+            g.overlap/std::min(shapeMinHalfLength_[p.shape[i]], shapeMinHalfLength_[p.shape[j]])
         );
         applyContact(t, false, rec, dt);
     };
@@ -721,7 +755,7 @@ void DemSolver::computeForces(double dt)
         ++stats_.wallContacts;
         stats_.maxRelativeOverlap = std::max
         (
-            stats_.maxRelativeOverlap, g.overlap/minHalfLength(system_.particleShape(t.i))
+            stats_.maxRelativeOverlap, g.overlap/shapeMinHalfLength_[p.shape[t.i]]
         );
         applyContact(t, true, rec, dt);
     };
@@ -762,7 +796,7 @@ void DemSolver::computeForces(double dt)
         {
             pairTasks_.push_back(makeTask(k, i, j, pairKey(i, j)));
         }
-        else if (isSphere(i) && isSphere(j))
+        else if (!allCylinders && isSphere(i) && isSphere(j))
         {
             sphereSphereContact(i, j, d, distSqr, pairHistory_.recs[k], dt);
         }

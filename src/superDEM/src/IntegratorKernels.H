@@ -58,11 +58,11 @@ SUPERDEM_INTEGRATOR_INLINE void kickWith
         return;
     }
     p.velocity[i] += (h/p.mass[i])*F;
-    // Angular momentum kick in the body frame: I dw_b = h R^T T
+    // Angular momentum kick in the body frame, I dw_b = h R^T T, added to
+    // omega in the world (R dw_b): turning omega into the body frame and
+    // back, R (R^T omega + dw_b), is the same to round-off and a product more
     const Eigen::Matrix3d& R = rotation();
-    Eigen::Vector3d wb = R.transpose()*p.omega[i];
-    wb += (h*(R.transpose()*T)).cwiseQuotient(p.inertia[i]);
-    p.omega[i] = R*wb;
+    p.omega[i] += R*(h*(R.transpose()*T)).cwiseQuotient(p.inertia[i]);
 }
 
 } // anonymous namespace
@@ -107,6 +107,12 @@ SUPERDEM_INTEGRATOR_INLINE int freeRotationWith
 
     // Implicit midpoint: pi1 = pi0 + dt * pim x (I^-1 pim), pim = (pi0+pi1)/2
     Eigen::Vector3d pi1 = pi0 + dt*pi0.cross(pi0.cwiseQuotient(I));
+    // The iteration contracts by a constant factor (~ dt |omega|): it also
+    // stops when the next change, change^2/last by that factor, would be
+    // below the tolerance (in a bed one iteration instead of two, the last
+    // of which changed pi1 by round-off only)
+    const double tolerance = 1e-16*scale;
+    double last = (pi1 - pi0).norm();
     int it = 0;
     for (; it < 100; ++it)
     {
@@ -114,7 +120,8 @@ SUPERDEM_INTEGRATOR_INLINE int freeRotationWith
         const Eigen::Vector3d next = pi0 + dt*pim.cross(pim.cwiseQuotient(I));
         const double change = (next - pi1).norm();
         pi1 = next;
-        if (change <= 1e-16*scale) break;
+        if (change <= tolerance || change*change <= tolerance*last) break;
+        last = change;
     }
     const Eigen::Vector3d wm = (0.5*(pi0 + pi1)).cwiseQuotient(I);
 
