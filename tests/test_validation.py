@@ -242,10 +242,11 @@ def test_richardson_recovers_a_second_order_limit():
 
 
 def test_grid_study_rows_extrapolate_the_sphere():
-    """compare() on a made-up grid study C_D = 1.09 + 4 h^2: the observed
-    order 2 and the Richardson value 1.09 come out as rows."""
+    """compare() on a made-up grid study C_D = 1.09 + 4 h^2 on D/dx 4, 8,
+    16, 30: the observed order 2 and the Richardson values 1.09 (from 8 and
+    16, and from 16 and 30) come out as rows."""
     results = {}
-    for r in (4, 8, 16):
+    for r in (4, 8, 16, 30):
         name, case = validation.make("sphere", 100, resolution=r)
         results[name] = {"name": name, "params": case.params(),
                          "Cd": 1.09 + 4.0 / r**2, "Cl": 0.0, "Ct": 0.0}
@@ -253,9 +254,13 @@ def test_grid_study_rows_extrapolate_the_sphere():
     order = [r for r in rows if r["quantity"].startswith("observed order")]
     extrapolated = [r for r in rows if r["quantity"].startswith("C_D Richardson")]
     assert len(order) == 1 and order[0]["value"] == pytest.approx(2.0, rel=1e-9)
-    assert len(extrapolated) == 1
-    assert extrapolated[0]["value"] == pytest.approx(1.09, rel=1e-9)
-    assert extrapolated[0]["case"] == "sphere-Re100-r16"
+    assert len(extrapolated) == 2
+    assert all(r["value"] == pytest.approx(1.09, rel=1e-9) for r in extrapolated)
+    assert [r["case"] for r in extrapolated] == ["sphere-Re100-r16", "sphere-Re100-r30"]
+    # the grid study's normalisation is by the finest run, D/dx 30
+    finest = [r for r in rows if r["quantity"] == "C_D/C_D(finest)"]
+    assert len(finest) == 3
+    assert all(r["reference_source"] == "finest grid run, D/dx = 30" for r in finest)
 
 
 def test_domain_rows_extrapolate_in_one_over_L():

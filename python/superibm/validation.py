@@ -328,11 +328,18 @@ def _richardson_rows(re_, get):
     if p is None:
         return []
     name = runs[16][0]
-    return [row(name, "observed order of C_D on D/dx 4, 8, 16", p, 2.0,
+    rows = [row(name, "observed order of C_D on D/dx 4, 8, 16", p, 2.0,
                 "second-order scheme", None),
             row(name, f"C_D Richardson-extrapolated from D/dx 8 and 16 (p = {p:.2f})",
                 richardson(c8, c16, 2.0, p), ref.clift_grace_weber(re_),
                 "Clift-Grace-Weber", TOLERANCES["resolved"])]
+    # and from the two finest grids, with the same order
+    name30, r30 = get("sphere", re_, resolution=30)
+    if r30 is not None:
+        rows.append(row(name30, f"C_D Richardson-extrapolated from D/dx 16 and 30 (p = {p:.2f})",
+                        richardson(c16, r30["Cd"], 30 / 16, p), ref.clift_grace_weber(re_),
+                        "Clift-Grace-Weber", TOLERANCES["resolved"]))
+    return rows
 
 
 def _body_sphericities(shape, angle):
