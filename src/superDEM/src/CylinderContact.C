@@ -918,7 +918,6 @@ ContactGeometry cylinderPair
     const NarrowPhaseSettings& settings
 )
 {
-
     // ---- last step's separating axis may still separate (one evaluation;
     // four of ten candidates of a bed end here, before any other set-up)
     Candidate warm;
