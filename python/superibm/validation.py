@@ -649,13 +649,20 @@ def summarise(results, out=RESULTS):
 # Benchmark: run time against error
 
 def benchmark(res_list=(4, 8, 16), re_list=(1, 100), runs=RUNS / "benchmark",
-              out=RESULTS / "benchmark"):
+              out=RESULTS / "benchmark", transient_low_re=None):
+    """transient_low_re: the resolutions of the mode without the steady
+    path for Re < SIMPLE_BELOW_RE (all of res_list if None): time marching
+    there runs under the viscous cap, (D/dx)^2 steps per d/U (1920 steps for
+    30 d/U at D/dx 8, Re 1)."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     table = []
     for re_ in re_list:
         for r_ in res_list:
             for mode in ("transient", "steady"):
+                if (mode == "transient" and re_ < SIMPLE_BELOW_RE
+                        and transient_low_re is not None and r_ not in transient_low_re):
+                    continue
                 # without the steady path: time marching at maxCo 0.8 to
                 # 30 d/U (at low Re under the viscous cap: slow); with it:
                 # the default algorithm, maxCo and stopping criterion
@@ -705,6 +712,9 @@ def main(argv=None):
     b = sub.add_parser("benchmark", help="sphere: run time against error")
     b.add_argument("--Re", type=float, nargs="+", default=[1, 100])
     b.add_argument("--resolutions", type=float, nargs="+", default=[4, 8, 16])
+    b.add_argument("--transient-low-re", type=float, nargs="+", default=None,
+                   help="resolutions of the run without the steady path below Re 10 "
+                        "(default: all; time marching there is (D/dx)^2 steps per d/U)")
     b.add_argument("--runs", default=str(RUNS / "benchmark"))
     b.add_argument("--results", default=str(RESULTS / "benchmark"))
     p.add_argument("--quick", action="store_true", help="the < 20 min subset")
@@ -716,7 +726,8 @@ def main(argv=None):
     p.add_argument("--results", default=str(RESULTS))
     a = p.parse_args(argv)
     if a.cmd == "benchmark":
-        for t in benchmark(a.resolutions, a.Re, Path(a.runs), Path(a.results)):
+        for t in benchmark(a.resolutions, a.Re, Path(a.runs), Path(a.results),
+                           a.transient_low_re):
             print(" ".join(f"{k}={_fmt(v)}" for k, v in t.items()))
         return 0
     todo = all_cases(a.quick)
