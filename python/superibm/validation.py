@@ -652,8 +652,8 @@ def benchmark(res_list=(4, 8, 16), re_list=(1, 100), runs=RUNS / "benchmark",
               out=RESULTS / "benchmark", transient_low_re=None):
     """transient_low_re: the resolutions of the mode without the steady
     path for Re < SIMPLE_BELOW_RE (all of res_list if None): time marching
-    there runs under the viscous cap, (D/dx)^2 steps per d/U (1920 steps for
-    30 d/U at D/dx 8, Re 1)."""
+    there runs under the viscous cap, (D/dx)^2/Re steps per d/U (1920 steps
+    for 30 d/U at D/dx 8, Re 1)."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     table = []
@@ -714,7 +714,7 @@ def main(argv=None):
     b.add_argument("--resolutions", type=float, nargs="+", default=[4, 8, 16])
     b.add_argument("--transient-low-re", type=float, nargs="+", default=None,
                    help="resolutions of the run without the steady path below Re 10 "
-                        "(default: all; time marching there is (D/dx)^2 steps per d/U)")
+                        "(default: all; time marching there is (D/dx)^2/Re steps per d/U)")
     b.add_argument("--runs", default=str(RUNS / "benchmark"))
     b.add_argument("--results", default=str(RESULTS / "benchmark"))
     p.add_argument("--quick", action="store_true", help="the < 20 min subset")
