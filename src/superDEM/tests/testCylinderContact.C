@@ -732,7 +732,7 @@ TEST(CylinderContact, ShallowSegmentsMatchGeneralPath)
         -0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
          0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363
     };
-    double worstSeries = 0.0, worstGeneral = 0.0, worstMoment = 0.0;
+    double worstSeries = 0.0, worstGeneral = 0.0;
     for (int k = 0; k < 20000; ++k)
     {
         // sagittae from qHi at one end to qLo at the other, qHi spread
@@ -757,7 +757,6 @@ TEST(CylinderContact, ShallowSegmentsMatchGeneralPath)
             worstSeries = std::max(worstSeries, double(std::abs(aS[i] - exact)/exact));
             worstGeneral = std::max(worstGeneral, double(std::abs(aG[i] - aS[i])/exact));
             EXPECT_EQ(mS[i], mG[i]) << k;
-            worstMoment = std::max(worstMoment, std::abs(mS[i] - mG[i]));
         }
     }
     std::printf
