@@ -136,7 +136,11 @@ def all_cases(quick=False):
     add("sphere", 0.1, upstream=40, downstream=80, side=40, tag="dom40")
     for re_ in (1, 100):
         for r in GRID_STUDY:
-            add("sphere", re_, resolution=r)
+            # Re 100 at D/dx 30 starts from the converged D/dx 16 field: from
+            # rest its wake still drifted (C_D -0.1 % per 2 d/U) after 24 d/U
+            # and 1.9 core-hours
+            seq = dict(precursor=16) if (re_, r) == (100, 30) else {}
+            add("sphere", re_, resolution=r, **seq)
     # domain checks at D/dx = 8: the paper's 20/40/20 against 5/15/5 (Re =
     # 100 runs in 5/15/5, Re = 10 in 20/40/20, see default_domain)
     add("sphere", 100, upstream=20, downstream=40, side=20, tag="dom20")

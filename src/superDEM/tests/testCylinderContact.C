@@ -31,6 +31,16 @@ const double pi = 3.14159265358979323846;
 
 Superquadric bedCylinder() { return Superquadric(r, r, l, 1e-4, 1.0); }
 
+//- The narrow phase iterated to 1e-9 of the body size (the default stops
+//  at 1e-6): the tests of the exactness of a path, to round-off
+NarrowPhaseSettings tightSettings()
+{
+    NarrowPhaseSettings s;
+    s.tolerance = 1e-9;
+    return s;
+}
+const NarrowPhaseSettings tight = tightSettings();
+
 //- Body z -> world x, exact entries
 Matrix3d axisToX()
 {
@@ -502,7 +512,7 @@ TEST(CylinderContact, RandomPairsMatchBruteForceAndGeneric)
         B.position = (lo - 2e-5)*dir;
         Vector3d nRef;
         const double ref = bruteForceDepth(A, B, nRef);
-        const ContactGeometry g = bodyBody(A, B);
+        const ContactGeometry g = bodyBody(A, B, nullptr, tight);
         EXPECT_EQ(g.touching, ref > 0.0) << k;
         if (!g.touching)
         {
@@ -536,8 +546,8 @@ TEST(CylinderContact, RandomPairsMatchBruteForceAndGeneric)
             );
             Vector3d n2;
             const double ref2 = bruteForceDepth(A, B2, n2);
-            const ContactGeometry w = bodyBody(A, B2, &g.normal);
-            const ContactGeometry c = bodyBody(A, B2);
+            const ContactGeometry w = bodyBody(A, B2, &g.normal, tight);
+            const ContactGeometry c = bodyBody(A, B2, nullptr, tight);
             EXPECT_EQ(w.touching, ref2 > 0.0) << k;
             if (ref2 > 0.0)
             {
@@ -682,13 +692,13 @@ TEST(CylinderContact, WarmSeparatedExitMatchesDepthAlongWarmNormal)
         const BodyPose A(cyl, Vector3d::Zero(), RA);
         const BodyPose B(cyl, xB, RB);
         // last step's normal: the cold result, tilted by up to ~0.05 rad
-        const ContactGeometry cold = cylinderCylinder(A, B);
+        const ContactGeometry cold = cylinderCylinder(A, B, nullptr, tight);
         const Vector3d warm = (cold.normal + 0.05*Vector3d(N(gen), N(gen), N(gen))).normalized();
         if (warm.squaredNorm() == 1.0) ++asIs;
-        const ContactGeometry g = cylinderCylinder(A, B, &warm);
+        const ContactGeometry g = cylinderCylinder(A, B, &warm, tight);
         // off unit length by a few ulp: normalised inside
         const Vector3d offUnit = (1.0 + 4e-16)*warm;
-        const ContactGeometry h = cylinderCylinder(A, B, &offUnit);
+        const ContactGeometry h = cylinderCylinder(A, B, &offUnit, tight);
         ASSERT_EQ(g.touching, h.touching) << k;
         EXPECT_NEAR(g.overlap, h.overlap, 1e-14*r) << k;
         EXPECT_NEAR((g.normal - h.normal).norm(), 0.0, 1e-12) << k;
@@ -712,6 +722,65 @@ TEST(CylinderContact, WarmSeparatedExitMatchesDepthAlongWarmNormal)
     }
     std::printf("warm separated exits: %d of 2000 (%d warm normals of squared norm 1)\n", separated, asIs);
     EXPECT_GE(separated, 200);
+}
+
+
+// The default tolerance against the tight one, on bed-like warm starts
+// (random touching pairs, then B moved by up to 1 um and turned by up to
+// 1e-4 rad, as a step of the packed bed does): the overlap to 1e-10 of the
+// radius (~1e-8 of a bed overlap of 2e-5 m) and the normal to 1e-5 rad,
+// the errors that stopping the Newton iterations at 1e-6 of the body size
+// allows (depth ~ gradient^2/curvature, normal ~ gradient/curvature)
+TEST(CylinderContact, DefaultToleranceAgreesWithTight)
+{
+    const Superquadric cyl = bedCylinder();
+    std::mt19937_64 gen(41);
+    std::normal_distribution<double> N(0.0, 1.0);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    double worstOverlap = 0.0, worstNormal = 0.0, worstPoint = 0.0;
+    int compared = 0, fewer = 0;
+    for (int k = 0; k < 600; ++k)
+    {
+        const Matrix3d RA = Eigen::Quaterniond(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized()).toRotationMatrix();
+        const Matrix3d RB = Eigen::Quaterniond(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized()).toRotationMatrix();
+        const Vector3d dir = Vector3d(N(gen), N(gen), N(gen)).normalized();
+        const BodyPose A(cyl, Vector3d::Zero(), RA);
+        BodyPose B(cyl, Vector3d::Zero(), RB);
+        double lo = 0.0, hi = 4*cyl.boundingRadius();
+        for (int b = 0; b < 60; ++b)
+        {
+            const double mid = 0.5*(lo + hi);
+            B.position = mid*dir;
+            (cylinderCylinder(A, B, nullptr, tight).touching ? lo : hi) = mid;
+        }
+        B.position = (lo - 2e-5*U(gen))*dir;
+        const ContactGeometry last = cylinderCylinder(A, B, nullptr, tight);
+        const Vector3d axis = Vector3d(N(gen), N(gen), N(gen)).normalized();
+        const BodyPose B2
+        (
+            cyl, B.position + 1e-6*U(gen)*Vector3d(N(gen), N(gen), N(gen)).normalized(),
+            Eigen::AngleAxisd(1e-4*U(gen), axis).toRotationMatrix()*RB
+        );
+        const ContactGeometry t = cylinderCylinder(A, B2, &last.normal, tight);
+        const ContactGeometry d = cylinderCylinder(A, B2, &last.normal);
+        ASSERT_EQ(t.touching, d.touching) << k;
+        if (!t.touching) continue;
+        EXPECT_TRUE(d.converged) << k;
+        EXPECT_LE(d.iterations, t.iterations) << k;
+        worstOverlap = std::max(worstOverlap, std::abs(d.overlap - t.overlap));
+        worstNormal = std::max(worstNormal, (d.normal - t.normal).norm());
+        worstPoint = std::max(worstPoint, (d.point - t.point).norm());
+        ++compared;
+        if (d.iterations < t.iterations) ++fewer;
+    }
+    std::printf("default vs tight tolerance: %d warm contacts, %d with fewer iterations; worst overlap "
+                "%.2e r, normal %.2e, point %.2e r\n",
+                compared, fewer, worstOverlap/r, worstNormal, worstPoint/r);
+    EXPECT_GE(compared, 400);
+    EXPECT_GE(fewer, 10);
+    EXPECT_LE(worstOverlap, 1e-10*r);
+    EXPECT_LE(worstNormal, 1e-5);
+    EXPECT_LE(worstPoint, 1e-4*r);
 }
 
 

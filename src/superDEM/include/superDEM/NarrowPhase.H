@@ -161,7 +161,11 @@ struct ContactGeometry
 //- Tuning of the iterative narrow phase
 struct NarrowPhaseSettings
 {
-    //- Tangential misalignment tolerance relative to the body size
+    //- Tangential misalignment tolerance relative to the body size. The
+    //  default 1e-6 gives the normal to ~1e-6 rad and the overlap to
+    //  ~1e-11 of the body size (depth error ~ gradient^2/curvature), far
+    //  below what the force law resolves; 1e-9 adds a second Newton step to
+    //  many warm-started contacts (+5 % work in a packed cylinder bed)
     double tolerance;
     //- Maximum Newton iterations
     int maxIterations;
@@ -173,7 +177,7 @@ struct NarrowPhaseSettings
 
     NarrowPhaseSettings()
     :
-        tolerance(1e-9), maxIterations(40), blockyThreshold(0.7),
+        tolerance(1e-6), maxIterations(40), blockyThreshold(0.7),
         exactCylinders(true)
     {}
 };
