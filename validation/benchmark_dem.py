@@ -235,36 +235,56 @@ def main():
           f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     s_steps, c_steps = (500, 300) if args.quick else (2000, 1500)
 
-    print("== packed beds (superDEMFoam restarted from the settled state, best of 3, "
-          "rates per wall-clock second)")
-    # The machine is shared: every timing is the best of three runs
+    print("== packed beds (superDEMFoam restarted from the settled state) and LIGGGHTS "
+          "(1 process), interleaved: 5 rounds, rates per wall-clock second")
+    # The machine is shared and its speed drifts by +-20 % over minutes:
+    # every round runs each bed and LIGGGHTS once, back to back, so that a
+    # round's ratios compare runs made under the same conditions; reported
+    # are the best rate of each over the rounds and the median of the
+    # same-round ratios
+    rounds = 5
     best = lambda runs: max(runs, key=lambda r: r["rate"])
-    beds = {}
-    for name, steps in (("spheres", s_steps), ("cylinders", c_steps)):
-        for threads in (1, 2):
-            r = best([restart_benchmark(name, steps, threads) for _ in range(3)])
-            beds[name, threads] = r
-            print(f"  {name:9s} N = {r['n']:5d}  {r['steps']} steps  {threads} thread{'s' if threads > 1 else ' '}  "
-                  f"wall {r['wall']:.2f} s  CPU {r['cpu']:.2f} s  {r['rate']:.3g} particle-steps/s  "
-                  f"({r['contacts']} + {r['wall_contacts']} wall contacts)", flush=True)
+    runs = {}
+    ratios = {}
+    have_liggghts = shutil.which("liggghts") is not None
+    for k in range(rounds):
+        line = []
+        for name, steps in (("spheres", s_steps), ("cylinders", c_steps)):
+            for threads in (1, 2):
+                r = restart_benchmark(name, steps, threads)
+                runs.setdefault((name, threads), []).append(r)
+                line.append(f"{name[:3]} {threads}t {r['rate']:.3g}")
+        lig = None
+        if have_liggghts:
+            lig = liggghts_benchmark(runs["spheres", 1][0], s_steps)
+            runs.setdefault("liggghts", []).append(lig)
+            line.append(f"LIGGGHTS {lig['rate']:.3g}")
+            for key in (("spheres", 1), ("spheres", 2), ("cylinders", 1), ("cylinders", 2)):
+                ratios.setdefault(key, []).append(runs[key][-1]["rate"] / lig["rate"])
+        print(f"  round {k + 1}: " + ", ".join(line), flush=True)
+    beds = {key: best(v) for key, v in runs.items() if key != "liggghts"}
+    for (name, threads), r in sorted(beds.items()):
+        print(f"  {name:9s} N = {r['n']:5d}  {r['steps']} steps  {threads} thread{'s' if threads > 1 else ' '}  "
+              f"best wall {r['wall']:.2f} s  CPU {r['cpu']:.2f} s  {r['rate']:.3g} particle-steps/s  "
+              f"({r['contacts']} + {r['wall_contacts']} wall contacts)")
     sph = beds["spheres", 1]
-
-    print("== LIGGGHTS 3.8.0, the same settled sphere bed (1 process, best of 3)")
-    lig = liggghts_benchmark(sph, s_steps)
-    if lig is not None:
-        lig = best([lig] + [liggghts_benchmark(sph, s_steps) for _ in range(2)])
+    lig = best(runs["liggghts"]) if have_liggghts else None
     if lig is None:
         print("  liggghts not found (apt-get install liggghts)")
     else:
-        print(f"  LIGGGHTS  N = {lig['n']:5d}  {s_steps} steps  loop {lig['loop']:.2f} s  "
+        print(f"  LIGGGHTS  N = {lig['n']:5d}  {s_steps} steps  best loop {lig['loop']:.2f} s  "
               f"{lig['rate']:.3g} particle-steps/s  (atoms lost: {lig['lost']})")
-    print("== particle-steps/s side by side (ratio: superDEM / LIGGGHTS spheres, 1 process)")
-    print(f"  {'bed':9s} {'1 thread':>10s} {'2 threads':>10s} {'2/1':>5s}   {'ratio 1t':>8s} {'ratio 2t':>8s}")
+    median = lambda v: sorted(v)[len(v) // 2]
+    print("== particle-steps/s side by side (ratio: superDEM / LIGGGHTS spheres, 1 process; "
+          "best of the rounds, and the median of the same-round ratios)")
+    print(f"  {'bed':9s} {'1 thread':>10s} {'2 threads':>10s} {'2/1':>5s}   {'ratio 1t':>8s} {'ratio 2t':>8s}"
+          f"   {'median 1t':>9s} {'median 2t':>9s}")
     for name in ("spheres", "cylinders"):
         r1, r2 = beds[name, 1]["rate"], beds[name, 2]["rate"]
-        ratios = (f"{r1 / lig['rate']:8.2f} {r2 / lig['rate']:8.2f}" if lig is not None
-                  else f"{'-':>8s} {'-':>8s}")
-        print(f"  {name:9s} {r1:10.3g} {r2:10.3g} {r2 / r1:5.2f}   {ratios}")
+        cols = (f"{r1 / lig['rate']:8.2f} {r2 / lig['rate']:8.2f}   "
+                f"{median(ratios[name, 1]):9.2f} {median(ratios[name, 2]):9.2f}" if lig is not None
+                else f"{'-':>8s} {'-':>8s}")
+        print(f"  {name:9s} {r1:10.3g} {r2:10.3g} {r2 / r1:5.2f}   {cols}")
     if lig is not None:
         print(f"  LIGGGHTS  {lig['rate']:10.3g}   (targets: spheres >= 1, cylinders >= 0.2)")
 
