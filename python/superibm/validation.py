@@ -137,8 +137,8 @@ def all_cases(quick=False):
     for re_ in (1, 100):
         for r in GRID_STUDY:
             # Re 100 at D/dx 30 starts from the converged D/dx 16 field: from
-            # rest its wake still drifted (C_D -0.1 % per 2 d/U) after 24 d/U
-            # and 1.9 core-hours
+            # rest C_D still varied by 2.3e-3 over 5 d/U after 24 d/U and 1.9
+            # core-hours; from D/dx 16, steady after 15 d/U and 0.8 core-hours
             seq = dict(precursor=16) if (re_, r) == (100, 30) else {}
             add("sphere", re_, resolution=r, **seq)
     # domain checks at D/dx = 8: the paper's 20/40/20 against 5/15/5 (Re =
