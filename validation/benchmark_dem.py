@@ -254,7 +254,6 @@ def main():
                 r = restart_benchmark(name, steps, threads)
                 runs.setdefault((name, threads), []).append(r)
                 line.append(f"{name[:3]} {threads}t {r['rate']:.3g}")
-        lig = None
         if have_liggghts:
             lig = liggghts_benchmark(runs["spheres", 1][0], s_steps)
             runs.setdefault("liggghts", []).append(lig)

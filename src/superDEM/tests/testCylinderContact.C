@@ -41,6 +41,33 @@ NarrowPhaseSettings tightSettings()
 }
 const NarrowPhaseSettings tight = tightSettings();
 
+//- A rotation from a normalised quaternion of four normal draws
+Matrix3d randomRotation(std::mt19937_64& gen, std::normal_distribution<double>& N)
+{
+    return Eigen::Quaterniond(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized()).toRotationMatrix();
+}
+
+//- Distance along unit dir at which B, moved there, just touches A (60
+//  bisections of [0, 4 bounding radii] on the touching flag)
+double touchingDistance
+(
+    const BodyPose& A,
+    const BodyPose& B,
+    const Vector3d& dir,
+    const NarrowPhaseSettings& s
+)
+{
+    BodyPose moved = B;
+    double lo = 0.0, hi = 4*B.shape->boundingRadius();
+    for (int b = 0; b < 60; ++b)
+    {
+        const double mid = 0.5*(lo + hi);
+        moved.position = mid*dir;
+        (cylinderCylinder(A, moved, nullptr, s).touching ? lo : hi) = mid;
+    }
+    return lo;
+}
+
 //- Body z -> world x, exact entries
 Matrix3d axisToX()
 {
@@ -495,21 +522,13 @@ TEST(CylinderContact, RandomPairsMatchBruteForceAndGeneric)
     int tested = 0, compared = 0, iterSum = 0, warmTested = 0, warmIterSum = 0;
     for (int k = 0; k < 400; ++k)
     {
-        const Matrix3d RA = Eigen::Quaterniond(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized()).toRotationMatrix();
-        const Matrix3d RB = Eigen::Quaterniond(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized()).toRotationMatrix();
+        const Matrix3d RA = randomRotation(gen, N);
+        const Matrix3d RB = randomRotation(gen, N);
         const Vector3d dir = Vector3d(N(gen), N(gen), N(gen)).normalized();
         const BodyPose A(cyl, Vector3d::Zero(), RA);
-        // place B at touching distance along dir (bisection on contact),
-        // then 2e-5 closer
+        // place B at touching distance along dir, then 2e-5 closer
         BodyPose B(cyl, Vector3d::Zero(), RB);
-        double lo = 0.0, hi = 4*cyl.boundingRadius();
-        for (int b = 0; b < 60; ++b)
-        {
-            const double mid = 0.5*(lo + hi);
-            B.position = mid*dir;
-            (bodyBody(A, B).touching ? lo : hi) = mid;
-        }
-        B.position = (lo - 2e-5)*dir;
+        B.position = (touchingDistance(A, B, dir, NarrowPhaseSettings()) - 2e-5)*dir;
         Vector3d nRef;
         const double ref = bruteForceDepth(A, B, nRef);
         const ContactGeometry g = bodyBody(A, B, nullptr, tight);
@@ -633,7 +652,7 @@ TEST(CylinderContact, FollowedCrossingMatchesFullWarmPath)
         {
             // A along a random direction, B crossing it at a random skew,
             // their sides overlapping by up to 2 % of r
-            RA = Eigen::Quaterniond(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized()).toRotationMatrix();
+            RA = randomRotation(gen, N);
             const Vector3d uA = RA.col(2), e1 = uA.unitOrthogonal(), e2 = uA.cross(e1);
             const double phi = pi*U(gen);
             const Vector3d n = std::cos(phi)*e1 + std::sin(phi)*e2;   // side normal of A
@@ -645,8 +664,8 @@ TEST(CylinderContact, FollowedCrossingMatchesFullWarmPath)
         }
         else
         {
-            RA = Eigen::Quaterniond(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized()).toRotationMatrix();
-            RB = Eigen::Quaterniond(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized()).toRotationMatrix();
+            RA = randomRotation(gen, N);
+            RB = randomRotation(gen, N);
             xB = 1.6*r*Vector3d(N(gen), N(gen), N(gen)).normalized();
         }
         const BodyPose A(cyl, Vector3d::Zero(), RA);
@@ -686,8 +705,8 @@ TEST(CylinderContact, WarmSeparatedExitMatchesDepthAlongWarmNormal)
     int separated = 0, asIs = 0;
     for (int k = 0; k < 2000; ++k)
     {
-        const Matrix3d RA = Eigen::Quaterniond(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized()).toRotationMatrix();
-        const Matrix3d RB = Eigen::Quaterniond(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized()).toRotationMatrix();
+        const Matrix3d RA = randomRotation(gen, N);
+        const Matrix3d RB = randomRotation(gen, N);
         const Vector3d xB = (1.6 + 1.6*std::abs(N(gen)))*r*Vector3d(N(gen), N(gen), N(gen)).normalized();
         const BodyPose A(cyl, Vector3d::Zero(), RA);
         const BodyPose B(cyl, xB, RB);
@@ -741,19 +760,12 @@ TEST(CylinderContact, DefaultToleranceAgreesWithTight)
     int compared = 0, fewer = 0;
     for (int k = 0; k < 600; ++k)
     {
-        const Matrix3d RA = Eigen::Quaterniond(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized()).toRotationMatrix();
-        const Matrix3d RB = Eigen::Quaterniond(Eigen::Vector4d(N(gen), N(gen), N(gen), N(gen)).normalized()).toRotationMatrix();
+        const Matrix3d RA = randomRotation(gen, N);
+        const Matrix3d RB = randomRotation(gen, N);
         const Vector3d dir = Vector3d(N(gen), N(gen), N(gen)).normalized();
         const BodyPose A(cyl, Vector3d::Zero(), RA);
         BodyPose B(cyl, Vector3d::Zero(), RB);
-        double lo = 0.0, hi = 4*cyl.boundingRadius();
-        for (int b = 0; b < 60; ++b)
-        {
-            const double mid = 0.5*(lo + hi);
-            B.position = mid*dir;
-            (cylinderCylinder(A, B, nullptr, tight).touching ? lo : hi) = mid;
-        }
-        B.position = (lo - 2e-5*U(gen))*dir;
+        B.position = (touchingDistance(A, B, dir, tight) - 2e-5*U(gen))*dir;
         const ContactGeometry last = cylinderCylinder(A, B, nullptr, tight);
         const Vector3d axis = Vector3d(N(gen), N(gen), N(gen)).normalized();
         const BodyPose B2
