@@ -93,7 +93,8 @@ if(SUPERDEM_BUILD_TESTS)
     # included by an OpenFOAM v1912 solver). One generated translation unit
     # per header, compiled as C++11 without extensions.
     file(GLOB SUPERDEM_PUBLIC_HEADERS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/include
-         ${CMAKE_CURRENT_SOURCE_DIR}/include/superDEM/*.H)
+         ${CMAKE_CURRENT_SOURCE_DIR}/include/superDEM/*.H
+         ${CMAKE_CURRENT_SOURCE_DIR}/include/superDEM/ibm/*.H)
     set(HEADER_CHECK_SOURCES)
     foreach(hdr ${SUPERDEM_PUBLIC_HEADERS})
         get_filename_component(hname ${hdr} NAME_WE)

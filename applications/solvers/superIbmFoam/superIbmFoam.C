@@ -157,8 +157,14 @@ int main(int argc, char *argv[])
             }
         }
 
-        // superIbmFoam: hydrodynamic loads -> DEM sub-steps -> new eps
-        ibm.update(U);
+        // superIbmFoam: hydrodynamic loads -> DEM sub-steps -> new eps;
+        // the steady-state stop and stopAtRest end the run here, and the
+        // particle state is written with the fields
+        if (ibm.update(U))
+        {
+            runTime.writeAndEnd();
+        }
+        ibm.write();
 
         // superIbmFoam: jump along a slowly decaying mode (steady only);
         // the steady stop then judges the iterations after the jump

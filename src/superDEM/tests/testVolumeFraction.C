@@ -1,8 +1,8 @@
 // Covered volume of tetrahedra and of a hex grid by a level set
-// (the immersed-boundary volume fraction, VolumeFraction.H)
+// (the immersed-boundary volume fraction, ibm/VolumeFraction.H)
 
 #include "superDEM/Superquadric.H"
-#include "superDEM/VolumeFraction.H"
+#include "superDEM/ibm/VolumeFraction.H"
 
 #include <gtest/gtest.h>
 

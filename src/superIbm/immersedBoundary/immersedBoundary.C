@@ -580,11 +580,11 @@ void Foam::immersedBoundary::addForcing(fvVectorMatrix& UEqn)
 }
 
 
-void Foam::immersedBoundary::update(const volVectorField& U)
+bool Foam::immersedBoundary::update(const volVectorField& U)
 {
     if (!active())
     {
-        return;
+        return false;
     }
 
     const superDEM::ParticleState& ps = dem_.system().particles();
@@ -700,15 +700,20 @@ void Foam::immersedBoundary::update(const volVectorField& U)
         bed_->write(dem_, hydroForce_);
     }
 
-    if
-    (
+    const bool stop =
         updateSteadyStop()
-     || (stopAtRest_.valid() && stopAtRest_->atRest(dem_, mesh_.time().value()))
-    )
-    {
-        const_cast<Time&>(mesh_.time()).writeAndEnd();
-    }
+     || (stopAtRest_.valid() && stopAtRest_->atRest(dem_, mesh_.time().value()));
+    addCost(costPart::output);
+    return stop;
+}
 
+
+void Foam::immersedBoundary::write()
+{
+    if (!active())
+    {
+        return;
+    }
     if (mesh_.time().writeTime())
     {
         writeState();

@@ -536,7 +536,7 @@ class immersedBoundary
         void writeShapes();
 
         //- Append one line per particle to the time series
-        void writeOutputs() const;
+        void writeOutputs();
 
         //- Volume-equivalent diameter of particle i
         scalar equivalentDiameter(const label i) const;
@@ -617,8 +617,14 @@ public:
         void addForcing(fvVectorMatrix& UEqn);
 
         //- End of a fluid step: loads on the particles, particle motion,
-        //  re-mapping, output
-        void update(const volVectorField& U);
+        //  re-mapping, time series. True when the run should end here (the
+        //  steady-state stop or stopAtRest): the solver then calls
+        //  writeAndEnd()
+        bool update(const volVectorField& U);
+
+        //- At a write time: the restart state and the VTK frame of the
+        //  particles (after the solver's writeAndEnd, if any)
+        void write();
 
         //- The iteration jumped (iterationExtrapolation): if the next
         //  sample shows a C_D moved by more than half the steady tolerance,

@@ -512,7 +512,7 @@ void Foam::immersedBoundary::writeShapes()
 }
 
 
-void Foam::immersedBoundary::writeOutputs() const
+void Foam::immersedBoundary::writeOutputs()
 {
     // Progress in the log: the first few particles' drag coefficient
     for (label i = 0; i < min(names_.size(), label(3)); ++i)
@@ -534,7 +534,7 @@ void Foam::immersedBoundary::writeOutputs() const
         const scalar d = equivalentDiameter(i);
         const vector& F = hydroForce_[i];
         const vector& T = hydroTorque_[i];
-        OFstream& os = const_cast<OFstream&>(outputs_[j]);
+        OFstream& os = outputs_[j];
         os  << mesh_.time().value()
             << ' ' << F.x() << ' ' << F.y() << ' ' << F.z()
             << ' ' << T.x() << ' ' << T.y() << ' ' << T.z()

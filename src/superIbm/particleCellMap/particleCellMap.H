@@ -54,7 +54,7 @@ SourceFiles
 #include "Enum.H"
 
 #include "superDEM/Superquadric.H"
-#include "superDEM/VolumeFraction.H"
+#include "superDEM/ibm/VolumeFraction.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

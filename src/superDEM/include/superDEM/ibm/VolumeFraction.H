@@ -27,8 +27,8 @@ Description
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef superDEM_VolumeFraction_H
-#define superDEM_VolumeFraction_H
+#ifndef superDEM_ibm_VolumeFraction_H
+#define superDEM_ibm_VolumeFraction_H
 
 #include <Eigen/Dense>
 #include <algorithm>
