@@ -36,6 +36,10 @@ set(SUPERDEM_SOURCES
     src/Lubrication.C
     src/DragLaws.C
     src/DemSolver.C
+    src/DemSolverEvaluation.C
+    src/DemSolverHistory.C
+    src/DemSolverSetup.C
+    src/DemSolverTimeStep.C
     src/Insertion.C
     src/VtkWriter.C
 )

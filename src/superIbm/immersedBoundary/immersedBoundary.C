@@ -96,7 +96,6 @@ void Foam::immersedBoundary::mapForcing(const label i)
         return;
     }
 
-    const superDEM::ParticleState& ps = dem_.system().particles();
     const scalarField& V = mesh_.V();
 
     // Search one layer of cells beyond the bounding sphere: the cells next
@@ -362,11 +361,11 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     impactSpeed_(0.1),
     anyMoving_(false),
     anyFree_(false),
-    vtkSegments_(16),
     demSubSteps_(0),
     cost_(Zero),
     costSteps_(0),
     lastCostReport_(0),
+    vtkSegments_(16),
     steadyTolerance_(0),
     steadyWindow_(0),
     jumped_(false),

@@ -115,7 +115,10 @@ Usage
     \endverbatim
 
 SourceFiles
-    particleInput.C
+    particleInput.C       (the description, section by section, and its checks)
+    particleInputState.C  (the restart state)
+    particleEntries.C     (readers of single entries)
+    materialLibrary.C     (materials by name)
 
 \*---------------------------------------------------------------------------*/
 
@@ -128,6 +131,7 @@ SourceFiles
 #include "wordList.H"
 #include "autoPtr.H"
 #include "Tuple2.H"
+#include "DynamicList.H"
 
 #include "superDEM/DemSolver.H"
 
@@ -135,6 +139,8 @@ SourceFiles
 
 namespace Foam
 {
+
+class materialLibrary;
 
 /*---------------------------------------------------------------------------*\
                          Class particleInput Declaration
@@ -158,6 +164,42 @@ class particleInput
 
         //- Materials, interactions, walls, particles, insertions
         void read(const dictionary& dict, superDEM::ParticleSystem& ps);
+
+        //- The walls section: boxes and planes
+        static void readWalls
+        (
+            const dictionary& wallDicts,
+            materialLibrary& materials,
+            superDEM::ParticleSystem& ps
+        );
+
+        //- The particles section; appends their names
+        static void readNamedParticles
+        (
+            const dictionary& partDicts,
+            materialLibrary& materials,
+            superDEM::ParticleSystem& ps,
+            DynamicList<word>& names
+        );
+
+        //- Insertion `name` of the insertion section: adds its particles
+        //  and returns their number
+        label insert
+        (
+            const word& name,
+            const dictionary& d,
+            materialLibrary& materials,
+            superDEM::ParticleSystem& ps
+        );
+
+        //- The interactions section (absent: e 0.5, mu 0.4, mu_r 0 for
+        //  every pair)
+        static void readInteractions
+        (
+            const dictionary& dict,
+            const materialLibrary& materials,
+            superDEM::ParticleSystem& ps
+        );
 
         //- Stop if a name is given twice in particles, insertion, walls or
         //  materials of the file dict was read from (the parsed dictionary
