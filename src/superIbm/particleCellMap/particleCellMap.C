@@ -9,6 +9,7 @@ License
 #include "treeBoundBox.H"
 #include "indexedOctree.H"
 #include "treeDataCell.H"
+#include "Random.H"
 #include "eigenConversion.H"
 #include "Map.H"
 #include "volFields.H"
@@ -48,6 +49,19 @@ Foam::particleCellMap::levelSetTypeNames_
 });
 
 
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::treeBoundBox Foam::particleCellMap::searchBox(const fvMesh& mesh)
+{
+    Random rndGen(261782);
+    treeBoundBox bb(mesh.points());
+    bb = bb.extend(rndGen, 1e-4);
+    bb.min() -= point::uniform(ROOTVSMALL);
+    bb.max() += point::uniform(ROOTVSMALL);
+    return bb;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::particleCellMap::particleCellMap
@@ -57,7 +71,14 @@ Foam::particleCellMap::particleCellMap
 )
 :
     mesh_(mesh),
-    search_(mesh),
+    cellTree_
+    (
+        treeDataCell(true, mesh, polyMesh::FACE_DIAG_TRIS),
+        searchBox(mesh),
+        8,      // maxLevel
+        10,     // leafsize
+        6.0     // duplicity
+    ),
     controls_(),
     levelSet_
     (
@@ -177,11 +198,11 @@ Foam::labelList Foam::particleCellMap::cellsNear
 {
     const point centre(X(0), X(1), X(2));
     const treeBoundBox bb(centre - vector::uniform(r), centre + vector::uniform(r));
-    if (!bb.overlaps(search_.cellTree().bb()))
+    if (!bb.overlaps(cellTree_.bb()))
     {
         return labelList();
     }
-    return search_.cellTree().findBox(bb);
+    return cellTree_.findBox(bb);
 }
 
 

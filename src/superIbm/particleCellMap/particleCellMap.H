@@ -49,7 +49,8 @@ SourceFiles
 #define particleCellMap_H
 
 #include "fvMesh.H"
-#include "meshSearch.H"
+#include "indexedOctree.H"
+#include "treeDataCell.H"
 #include "DynamicList.H"
 #include "Enum.H"
 
@@ -78,13 +79,21 @@ public:
 
 private:
 
+    // Private Member Functions
+
+        //- The octree's box: the mesh's, extended slightly (as meshSearch)
+        static treeBoundBox searchBox(const fvMesh& mesh);
+
+
     // Private data
 
         //- The mesh
         const fvMesh& mesh_;
 
-        //- Cell search (octree built on first use)
-        meshSearch search_;
+        //- Octree of the cells with their bounding boxes cached: the boxes
+        //  of the cells near every particle are tested at every mapping
+        //  (meshSearch's tree computes them from the points on each test)
+        indexedOctree<treeDataCell> cellTree_;
 
         //- Tetrahedron refinement controls
         superDEM::VolumeFractionControls controls_;
