@@ -176,6 +176,33 @@ Foam::scalar Foam::particleCellMap::cellFraction
 }
 
 
+Foam::scalar Foam::particleCellMap::coveredCellFraction(const label celli) const
+{
+    // What cellFraction gives a cell all of whose tetrahedra are inside,
+    // to the last bit: the sum of their volumes in the same order
+    const pointField& points = mesh_.points();
+    const faceList& faces = mesh_.faces();
+    const Eigen::Vector3d centre(toEigen(mesh_.cellCentres()[celli]));
+    scalar covered = 0;
+    for (const label facei : mesh_.cells()[celli])
+    {
+        const face& f = faces[facei];
+        const Eigen::Vector3d faceCentre(toEigen(mesh_.faceCentres()[facei]));
+        forAll(f, pointi)
+        {
+            covered += superDEM::detail::tetVolume
+            (
+                centre,
+                faceCentre,
+                toEigen(points[f[pointi]]),
+                toEigen(points[f.nextLabel(pointi)])
+            );
+        }
+    }
+    return min(scalar(1), covered/mesh_.cellVolumes()[celli]);
+}
+
+
 void Foam::particleCellMap::nextStamp() const
 {
     if (stamp_ == labelMax)
@@ -218,11 +245,11 @@ void Foam::particleCellMap::covered
     nextStamp();
     if (levelSet_ == levelSetType::harmonic)
     {
-        coveredBy(shape, X, placedHarmonicLevelSet{shape, X, R}, cells, fractions);
+        coveredBy(shape, X, R, placedHarmonicLevelSet{shape, X, R}, cells, fractions);
     }
     else
     {
-        coveredBy(shape, X, placedRadialLevelSet{shape, X, R}, cells, fractions);
+        coveredBy(shape, X, R, placedRadialLevelSet{shape, X, R}, cells, fractions);
     }
 }
 
@@ -232,6 +259,7 @@ void Foam::particleCellMap::coveredBy
 (
     const superDEM::Superquadric& shape,
     const Eigen::Vector3d& X,
+    const Eigen::Matrix3d& R,
     const LevelSet& phi,
     DynamicList<label>& cells,
     DynamicList<scalar>& fractions
@@ -240,12 +268,18 @@ void Foam::particleCellMap::coveredBy
     cells.clear();
     fractions.clear();
 
-    // A cell lies within its circumradius of its centre: one wholly beyond
-    // the bounding sphere is empty, one wholly inside the inscribed ball is
-    // covered, and only the others are cut into tetrahedra
+    // A cell lies within its circumradius rc of its centre: one wholly
+    // beyond the bounding sphere is empty, one wholly inside the inscribed
+    // ball is covered, and only the others are cut into tetrahedra.
+    // Between the two spheres (a non-sphere's shell) the scaled function
+    // rho at the centre decides most cells: the body is convex and holds
+    // the ball of radius rIn, so a point is at least rIn (1 - rho) inside
+    // its surface, or at least rIn (rho - 1) outside (the tangent plane at
+    // the surface point on its ray cannot cut that ball)
     const vectorField& C = mesh_.cellCentres();
     const scalar rOut = shape.boundingRadius();
     const scalar rIn = shape.inscribedRadius();
+    const bool shell = !shape.isSphere() && rIn > 0;
     const point centre(X(0), X(1), X(2));
     for (const label celli : cellsNear(X, rOut))
     {
@@ -255,8 +289,30 @@ void Foam::particleCellMap::coveredBy
         {
             continue;
         }
-        const scalar eps =
-            dc + rc <= rIn ? scalar(1) : cellFraction(celli, phi);
+        scalar eps = -1;
+        if (dc + rc <= rIn)
+        {
+            eps = 1;
+        }
+        else if (shell)
+        {
+            const scalar rho = shape.scaledInsideOutside
+            (
+                R.transpose()*(toEigen(C[celli]) - X)
+            );
+            if (rIn*(rho - 1) >= rc)
+            {
+                continue;
+            }
+            if (rIn*(1 - rho) >= rc)
+            {
+                eps = coveredCellFraction(celli);
+            }
+        }
+        if (eps < 0)
+        {
+            eps = cellFraction(celli, phi);
+        }
         if (eps > SMALL)
         {
             cells.append(celli);

@@ -125,12 +125,17 @@ private:
         template<class LevelSet>
         scalar cellFraction(const label celli, const LevelSet& phi) const;
 
+        //- The covered fraction of a cell that lies wholly inside a body,
+        //  as cellFraction gives it
+        scalar coveredCellFraction(const label celli) const;
+
         //- covered() for a placed level set
         template<class LevelSet>
         void coveredBy
         (
             const superDEM::Superquadric& shape,
             const Eigen::Vector3d& X,
+            const Eigen::Matrix3d& R,
             const LevelSet& phi,
             DynamicList<label>& cells,
             DynamicList<scalar>& fractions
