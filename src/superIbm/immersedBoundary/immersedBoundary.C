@@ -327,6 +327,128 @@ Foam::scalar Foam::immersedBoundary::forcingCoefficient
 }
 
 
+void Foam::immersedBoundary::sizeParticleLists()
+{
+    const label n = names_.size();
+    cells_.setSize(n);
+    fractions_.setSize(n);
+    forceCells_.setSize(n);
+    wallRate_.setSize(n);
+    insideCells_.setSize(n);
+    forcing_.setSize(n);
+    hydroForce_.setSize(n, Zero);
+    hydroTorque_.setSize(n, Zero);
+    innerMomentum_.setSize(n, Zero);
+    innerAngularMomentum_.setSize(n, Zero);
+    lastAcceleration_.setSize(n, Zero);
+    lastAngularAcceleration_.setSize(n, Zero);
+    mappedPosition_.resize(n);
+    mappedOrientation_.resize(n);
+}
+
+
+void Foam::immersedBoundary::createFields()
+{
+    volumeFraction_.reset
+    (
+        new volScalarField
+        (
+            IOobject
+            (
+                "ibmVolumeFraction",
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::AUTO_WRITE
+            ),
+            mesh_,
+            dimensionedScalar(dimless, Zero)
+        )
+    );
+    force_.reset
+    (
+        new volVectorField
+        (
+            IOobject
+            (
+                "ibmForce",
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::AUTO_WRITE
+            ),
+            mesh_,
+            dimensionedVector(dimAcceleration, Zero)
+        )
+    );
+
+    coveredSum_.setSize(mesh_.nCells(), Zero);
+    wallCell_.setSize(mesh_.nCells(), false);
+    for (const fvPatch& patch : mesh_.boundary())
+    {
+        if (isA<wallPolyPatch>(patch.patch()))
+        {
+            for (const label c : patch.faceCells())
+            {
+                wallCell_[c] = true;
+            }
+        }
+    }
+}
+
+
+void Foam::immersedBoundary::reportScene() const
+{
+    const label n = names_.size();
+    const superDEM::ParticleState& ps = dem_.system().particles();
+    label nFixed = 0, nPrescribed = 0, nFree = 0, nSpheres = 0;
+    forAll(names_, i)
+    {
+        nFixed += ps.mode[i] == superDEM::MotionMode::Fixed;
+        nPrescribed += ps.mode[i] == superDEM::MotionMode::Prescribed;
+        nFree += ps.mode[i] == superDEM::MotionMode::Free;
+        nSpheres += dem_.system().particleShape(i).isSphere();
+    }
+    const scalar covered = gSum(volumeFraction_->primitiveField()*mesh_.V());
+    scalar exact = 0;
+    forAll(names_, i)
+    {
+        exact += dem_.system().particleShape(i).volume();
+    }
+
+    Info<< "immersedBoundary: " << n << " particles (" << nFixed << " fixed, "
+        << nPrescribed << " prescribed, " << nFree << " free; " << nSpheres
+        << " spheres on the exact sphere path)" << nl
+        << "    covered volume " << covered << " m3, particles "
+        << exact << " m3 (" << 100*(covered/exact - 1) << " %)" << nl;
+    if (!anyMoving_)
+    {
+        Info<< "    all particles fixed: volume fraction computed once,"
+            << " no DEM" << nl;
+    }
+    else if (!anyFree_)
+    {
+        Info<< "    no free particles: no DEM, prescribed motion only" << nl;
+    }
+    else if (n == 1)
+    {
+        Info<< "    single free particle: no neighbour search" << nl;
+    }
+    if (anyFree_)
+    {
+        // Time scales the DEM cannot step stop the run here, before the
+        // first fluid solve (with adjustTimeStep maxDeltaT limits the step)
+        const scalar dtDem = demTimeStep();
+        if (!adjustableTimeStep())
+        {
+            subStepCount(mesh_.time().deltaTValue());
+        }
+        Info<< "    DEM step " << dtDem << " s" << nl;
+    }
+    Info<< endl;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
@@ -391,21 +513,7 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     dem_.setGravity(toEigen(gravity_));
     dem_.setFluidDensity(rhoFluid_);
 
-    const label n = names_.size();
-    cells_.setSize(n);
-    fractions_.setSize(n);
-    forceCells_.setSize(n);
-    wallRate_.setSize(n);
-    insideCells_.setSize(n);
-    forcing_.setSize(n);
-    hydroForce_.setSize(n, Zero);
-    hydroTorque_.setSize(n, Zero);
-    innerMomentum_.setSize(n, Zero);
-    innerAngularMomentum_.setSize(n, Zero);
-    lastAcceleration_.setSize(n, Zero);
-    lastAngularAcceleration_.setSize(n, Zero);
-    mappedPosition_.resize(n);
-    mappedOrientation_.resize(n);
+    sizeParticleLists();
 
     readState();
     readForcing();
@@ -422,51 +530,7 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
         );
     }
 
-    volumeFraction_.reset
-    (
-        new volScalarField
-        (
-            IOobject
-            (
-                "ibmVolumeFraction",
-                mesh_.time().timeName(),
-                mesh_,
-                IOobject::NO_READ,
-                IOobject::AUTO_WRITE
-            ),
-            mesh_,
-            dimensionedScalar(dimless, Zero)
-        )
-    );
-    force_.reset
-    (
-        new volVectorField
-        (
-            IOobject
-            (
-                "ibmForce",
-                mesh_.time().timeName(),
-                mesh_,
-                IOobject::NO_READ,
-                IOobject::AUTO_WRITE
-            ),
-            mesh_,
-            dimensionedVector(dimAcceleration, Zero)
-        )
-    );
-
-    coveredSum_.setSize(mesh_.nCells(), Zero);
-    wallCell_.setSize(mesh_.nCells(), false);
-    for (const fvPatch& patch : mesh_.boundary())
-    {
-        if (isA<wallPolyPatch>(patch.patch()))
-        {
-            for (const label c : patch.faceCells())
-            {
-                wallCell_[c] = true;
-            }
-        }
-    }
+    createFields();
     mapParticles(false);
 
     // A fresh start: the fluid inside moving particles is that of the
@@ -477,53 +541,7 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
         innerMomentumValid_ = true;
     }
 
-    // Report what the scene needs
-    const superDEM::ParticleState& ps = dem_.system().particles();
-    label nFixed = 0, nPrescribed = 0, nFree = 0, nSpheres = 0;
-    forAll(names_, i)
-    {
-        nFixed += ps.mode[i] == superDEM::MotionMode::Fixed;
-        nPrescribed += ps.mode[i] == superDEM::MotionMode::Prescribed;
-        nFree += ps.mode[i] == superDEM::MotionMode::Free;
-        nSpheres += dem_.system().particleShape(i).isSphere();
-    }
-    const scalar covered = gSum(volumeFraction_->primitiveField()*mesh_.V());
-    scalar exact = 0;
-    forAll(names_, i)
-    {
-        exact += dem_.system().particleShape(i).volume();
-    }
-
-    Info<< "immersedBoundary: " << n << " particles (" << nFixed << " fixed, "
-        << nPrescribed << " prescribed, " << nFree << " free; " << nSpheres
-        << " spheres on the exact sphere path)" << nl
-        << "    covered volume " << covered << " m3, particles "
-        << exact << " m3 (" << 100*(covered/exact - 1) << " %)" << nl;
-    if (!anyMoving_)
-    {
-        Info<< "    all particles fixed: volume fraction computed once,"
-            << " no DEM" << nl;
-    }
-    else if (!anyFree_)
-    {
-        Info<< "    no free particles: no DEM, prescribed motion only" << nl;
-    }
-    else if (n == 1)
-    {
-        Info<< "    single free particle: no neighbour search" << nl;
-    }
-    if (anyFree_)
-    {
-        // Time scales the DEM cannot step stop the run here, before the
-        // first fluid solve (with adjustTimeStep maxDeltaT limits the step)
-        const scalar dtDem = demTimeStep();
-        if (!adjustableTimeStep())
-        {
-            subStepCount(mesh_.time().deltaTValue());
-        }
-        Info<< "    DEM step " << dtDem << " s" << nl;
-    }
-    Info<< endl;
+    reportScene();
 
     if (anyFree_)
     {

@@ -522,6 +522,17 @@ class immersedBoundary
         //- Open the time-series files
         void openOutputs();
 
+        //- Size the per-particle lists for the particles read
+        void sizeParticleLists();
+
+        //- The volume fraction and forcing fields, the covered-cell sums
+        //  and the cells next to wall patches
+        void createFields();
+
+        //- Log what the scene needs (counts, covered volume, DEM step);
+        //  a DEM step the fluid step cannot carry stops the run here
+        void reportScene() const;
+
         //- Share of particle i in its k-th covered cell: its fraction, scaled
         //  where the bodies' fractions add up above 1 (a contact's overlap)
         scalar coveredShare(const label i, const label k) const;
