@@ -394,6 +394,73 @@ SUPERDEM_NOINLINE void DemSolver::detectWall(ContactTask& t) const
 }
 
 
+DemSolver::ContactTask DemSolver::makeTask
+(
+    std::size_t k,
+    std::size_t i,
+    std::size_t j,
+    std::uint64_t key
+)
+{
+    ContactTask t;
+    t.i = i;
+    t.j = j;
+    t.key = key;
+    t.index = k;
+    t.hint = -1;
+    t.axis = -1;
+    t.narrow = false;
+    return t;
+}
+
+
+void DemSolver::detectQueuedTasks(int nThreads)
+{
+    // OBB test and narrow phase per task, in parallel: a task writes only
+    // itself
+    const long nPairs = static_cast<long>(pairTasks_.size());
+    const long nWalls = static_cast<long>(wallTasks_.size());
+#ifdef _OPENMP
+    #pragma omp parallel num_threads(nThreads) if (nPairs + nWalls > 64)
+#endif
+    {
+#ifdef _OPENMP
+        #pragma omp for schedule(dynamic, 32) nowait
+#endif
+        for (long k = 0; k < nPairs; ++k) detectPair(pairTasks_[k], rot_);
+#ifdef _OPENMP
+        #pragma omp for schedule(dynamic, 32)
+#endif
+        for (long k = 0; k < nWalls; ++k) detectWall(wallTasks_[k]);
+    }
+}
+
+
+inline void DemSolver::finishWallTask
+(
+    const ContactTask& t,
+    bool sphere,
+    double dt
+)
+{
+    ContactRecord& rec = wallHistory_.recs[t.index];
+    if (sphere)
+    {
+        sphereWallContact(t.i, t.j, rec, dt);
+        return;
+    }
+    const ContactGeometry& g = t.geometry;
+    if (!g.touching) return;
+    ++stats_.wallContacts;
+    stats_.maxRelativeOverlap = std::max
+    (
+        stats_.maxRelativeOverlap,
+        g.overlap/shapeMinHalfLength_[system_.particles().shape[t.i]]
+    );
+    applyContact(t, true, rec, dt);
+}
+
+
 void DemSolver::computeForces(double dt)
 {
     ParticleState& p = system_.particles();
@@ -458,32 +525,7 @@ void DemSolver::computeForces(double dt)
     };
     auto finishWall = [&](const ContactTask& t)
     {
-        ContactRecord& rec = wallHistory_.recs[t.index];
-        if (isSphere(t.i))
-        {
-            sphereWallContact(t.i, t.j, rec, dt);
-            return;
-        }
-        const ContactGeometry& g = t.geometry;
-        if (!g.touching) return;
-        ++stats_.wallContacts;
-        stats_.maxRelativeOverlap = std::max
-        (
-            stats_.maxRelativeOverlap, g.overlap/shapeMinHalfLength_[p.shape[t.i]]
-        );
-        applyContact(t, true, rec, dt);
-    };
-    auto makeTask = [](std::size_t k, std::size_t i, std::size_t j, std::uint64_t key)
-    {
-        ContactTask t;
-        t.i = i;
-        t.j = j;
-        t.key = key;
-        t.index = k;
-        t.hint = -1;
-        t.axis = -1;
-        t.narrow = false;
-        return t;
+        finishWallTask(t, isSphere(t.i), dt);
     };
     // One thread: detect and finish each task at once (the same order and
     // the same bits as the parallel path: a task reads only its own
@@ -561,22 +603,7 @@ void DemSolver::computeForces(double dt)
 
     if (!fused)
     {
-        // ---- detection (parallel): OBB test and narrow phase per task
-        const long nPairs = static_cast<long>(pairTasks_.size());
-        const long nWalls = static_cast<long>(wallTasks_.size());
-#ifdef _OPENMP
-        #pragma omp parallel num_threads(nThreads) if (nPairs + nWalls > 64)
-#endif
-        {
-#ifdef _OPENMP
-            #pragma omp for schedule(dynamic, 32) nowait
-#endif
-            for (long k = 0; k < nPairs; ++k) detectPair(pairTasks_[k], rot_);
-#ifdef _OPENMP
-            #pragma omp for schedule(dynamic, 32)
-#endif
-            for (long k = 0; k < nWalls; ++k) detectWall(wallTasks_[k]);
-        }
+        detectQueuedTasks(nThreads);
 
         // ---- history, law and force sums (serial, in the serial order)
         for (const ContactTask& t : pairTasks_) finishPair(t);

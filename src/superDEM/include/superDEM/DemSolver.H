@@ -299,6 +299,22 @@ private:
         ContactGeometry geometry;
     };
 
+    //- A pair (j a particle) or wall (j a wall) task of candidate k
+    static ContactTask makeTask
+    (
+        std::size_t k,
+        std::size_t i,
+        std::size_t j,
+        std::uint64_t key
+    );
+
+    //- History, law and force sums of a detected wall task (sphere: the
+    //  closed-form sphere path instead of the task's geometry)
+    void finishWallTask(const ContactTask& t, bool sphere, double dt);
+
+    //- Detection of the queued pair and wall tasks on nThreads threads
+    void detectQueuedTasks(int nThreads);
+
     //- Detection of one pair task (thread-safe: reads the state, the
     //  history and the OBB cache, writes only the task)
     void detectPair(ContactTask& t, const std::vector<Eigen::Matrix3d>& rot) const;
