@@ -639,8 +639,7 @@ void DemSolver::advance(double dt, int nSubSteps)
     isotropic_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
     {
-        const double V = system_.particleShape(i).volume();
-        weight_[i] = (p.mass[i] - fluidDensity_*V)*gravity_;
+        weight_[i] = netWeight(i);
         isotropic_[i] = Integrator::freeIsotropic(p, i);
     }
     auto force = [&](std::size_t i) -> Eigen::Vector3d

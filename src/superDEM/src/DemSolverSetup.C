@@ -126,11 +126,17 @@ void DemSolver::setPrescribedMotion
 }
 
 
+Eigen::Vector3d DemSolver::netWeight(std::size_t i) const
+{
+    const double V = system_.particleShape(i).volume();
+    return (system_.particles().mass[i] - fluidDensity_*V)*gravity_;
+}
+
+
 Eigen::Vector3d DemSolver::totalForce(std::size_t i) const
 {
     const ParticleState& p = system_.particles();
-    const double V = system_.particleShape(i).volume();
-    return p.force[i] + p.externalForce[i] + (p.mass[i] - fluidDensity_*V)*gravity_;
+    return p.force[i] + p.externalForce[i] + netWeight(i);
 }
 
 

@@ -163,11 +163,7 @@ void Foam::bedMonitor::check
         {
             if ((ps.position[i] - w.point).dot(w.normal) < 0)
             {
-                const scalar weight = mag
-                (
-                    ps.mass[i]
-                  - rhoFluid_*dem.system().particleShape(i).volume()
-                )*g_;
+                const scalar weight = dem.netWeight(i).norm();
                 fail
                 (
                     i,

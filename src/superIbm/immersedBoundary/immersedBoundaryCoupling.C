@@ -136,7 +136,7 @@ void Foam::immersedBoundary::moveParticles(const scalar deltaT)
             const Eigen::Matrix3d I(dem_.system().worldInertia(i));
             const scalar m = ps.mass[i];
             const scalar V = dem_.system().particleShape(i).volume();
-            const Eigen::Vector3d G((m - rhoFluid_*V)*toEigen(gravity_));
+            const Eigen::Vector3d G(dem_.netWeight(i));
             // The DEM advances m du/dt = F' + G (+ contacts); choose F' so
             // that without contacts (1 + c) m du/dt = F + c m a_old + G,
             // and the torque alike

@@ -195,7 +195,11 @@ public:
         //  the tangential spring increment)
         void computeForces(double dt);
 
-        //- Total force on particle i (contact + external + gravity/buoyancy)
+        //- Weight less buoyancy of particle i, (m_i - rho_f V_i) g: the one
+        //  place the DEM and its callers take it from
+        Eigen::Vector3d netWeight(std::size_t i) const;
+
+        //- Total force on particle i (contact + external + netWeight)
         Eigen::Vector3d totalForce(std::size_t i) const;
 
         //- Total torque on particle i (world frame)
