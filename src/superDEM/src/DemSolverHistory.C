@@ -5,19 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <stdexcept>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace superDEM
 {
 
-using detail::minHalfLength;
-using detail::massForContact;
 using detail::centreLineNormal;
 
 void DemSolver::HistoryList::remap(const std::vector<std::uint64_t>& newKeys)

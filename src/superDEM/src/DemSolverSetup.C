@@ -1,12 +1,8 @@
 // DemSolver: construction, settings, external loads and energy (see DemSolver.H)
 
 #include "superDEM/DemSolver.H"
-#include "DemSolverDetail.H"
 
-#include <algorithm>
 #include <cmath>
-#include <limits>
-#include <sstream>
 #include <stdexcept>
 
 #ifdef _OPENMP
@@ -15,10 +11,6 @@
 
 namespace superDEM
 {
-
-using detail::minHalfLength;
-using detail::massForContact;
-using detail::centreLineNormal;
 
 DemSolver::DemSolver()
 :

@@ -4,21 +4,13 @@
 #include "DemSolverDetail.H"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace superDEM
 {
 
 using detail::minHalfLength;
-using detail::massForContact;
-using detail::centreLineNormal;
 
 TimeStepReport DemSolver::timeStep(double impactSpeed) const
 {
