@@ -122,6 +122,36 @@ Foam::particleCellMap::particleCellMap
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+template<class TetVolume>
+Foam::scalar Foam::particleCellMap::sumOverTets
+(
+    const label celli,
+    const TetVolume& tetVolume
+) const
+{
+    const pointField& points = mesh_.points();
+    const faceList& faces = mesh_.faces();
+
+    Eigen::Vector3d x[4];
+    x[0] = toEigen(mesh_.cellCentres()[celli]);
+    scalar sum = 0;
+    for (const label facei : mesh_.cells()[celli])
+    {
+        const face& f = faces[facei];
+        x[1] = toEigen(mesh_.faceCentres()[facei]);
+        forAll(f, pointi)
+        {
+            const label a = f[pointi];
+            const label b = f.nextLabel(pointi);
+            x[2] = toEigen(points[a]);
+            x[3] = toEigen(points[b]);
+            sum += tetVolume(x, facei, a, b);
+        }
+    }
+    return min(scalar(1), sum/mesh_.cellVolumes()[celli]);
+}
+
+
 template<class LevelSet>
 Foam::scalar Foam::particleCellMap::cellFraction
 (
@@ -130,7 +160,7 @@ Foam::scalar Foam::particleCellMap::cellFraction
 ) const
 {
     const pointField& points = mesh_.points();
-    const faceList& faces = mesh_.faces();
+    const vectorField& faceCentres = mesh_.faceCentres();
 
     // The level set once per point and face centre of this mapping: the
     // tetrahedra of a cell and the cells round a point share them
@@ -143,63 +173,41 @@ Foam::scalar Foam::particleCellMap::cellFraction
         }
         return pointValue_[pointi];
     };
-
-    Eigen::Vector3d x[4];
-    scalar v[4];
-    x[0] = toEigen(mesh_.cellCentres()[celli]);
-    v[0] = phi(x[0]);
-
-    scalar covered = 0;
-    for (const label facei : mesh_.cells()[celli])
+    const auto facePhi = [&](const label facei)
     {
-        const face& f = faces[facei];
-        x[1] = toEigen(mesh_.faceCentres()[facei]);
         if (faceStamp_[facei] != stamp_)
         {
             faceStamp_[facei] = stamp_;
-            faceValue_[facei] = phi(x[1]);
+            faceValue_[facei] = phi(toEigen(faceCentres[facei]));
         }
-        v[1] = faceValue_[facei];
-        forAll(f, pointi)
-        {
-            const label a = f[pointi];
-            const label b = f.nextLabel(pointi);
-            x[2] = toEigen(points[a]);
-            x[3] = toEigen(points[b]);
-            v[2] = pointPhi(a);
-            v[3] = pointPhi(b);
-            covered += superDEM::tetCoveredVolume(x, v, phi, controls_);
-        }
-    }
+        return faceValue_[facei];
+    };
 
-    return min(scalar(1), covered/mesh_.cellVolumes()[celli]);
+    const scalar centrePhi = phi(toEigen(mesh_.cellCentres()[celli]));
+    return sumOverTets
+    (
+        celli,
+        [&](const Eigen::Vector3d x[4], label facei, label a, label b)
+        {
+            const scalar v[4] = {centrePhi, facePhi(facei), pointPhi(a), pointPhi(b)};
+            return superDEM::tetCoveredVolume(x, v, phi, controls_);
+        }
+    );
 }
 
 
 Foam::scalar Foam::particleCellMap::coveredCellFraction(const label celli) const
 {
-    // What cellFraction gives a cell all of whose tetrahedra are inside,
-    // to the last bit: the sum of their volumes in the same order
-    const pointField& points = mesh_.points();
-    const faceList& faces = mesh_.faces();
-    const Eigen::Vector3d centre(toEigen(mesh_.cellCentres()[celli]));
-    scalar covered = 0;
-    for (const label facei : mesh_.cells()[celli])
-    {
-        const face& f = faces[facei];
-        const Eigen::Vector3d faceCentre(toEigen(mesh_.faceCentres()[facei]));
-        forAll(f, pointi)
+    // What cellFraction gives a cell all of whose tetrahedra are inside: the
+    // sum of their volumes, in the same order to the last bit
+    return sumOverTets
+    (
+        celli,
+        [](const Eigen::Vector3d x[4], label, label, label)
         {
-            covered += superDEM::detail::tetVolume
-            (
-                centre,
-                faceCentre,
-                toEigen(points[f[pointi]]),
-                toEigen(points[f.nextLabel(pointi)])
-            );
+            return superDEM::detail::tetVolume(x[0], x[1], x[2], x[3]);
         }
-    }
-    return min(scalar(1), covered/mesh_.cellVolumes()[celli]);
+    );
 }
 
 

@@ -121,6 +121,13 @@ private:
         //- Start a new pose: the cached level set values become stale
         void nextStamp() const;
 
+        //- min(1, sum of tetVolume(x, facei, a, b) over the cell's
+        //  tetrahedra x = (centre, face centre, points a and b of an edge)
+        //  over its volume): the one decomposition of a cell into
+        //  tetrahedra
+        template<class TetVolume>
+        scalar sumOverTets(const label celli, const TetVolume& tetVolume) const;
+
         //- Covered fraction of one cell by the placed level set phi
         template<class LevelSet>
         scalar cellFraction(const label celli, const LevelSet& phi) const;
