@@ -34,7 +34,7 @@ if (pimple.nCorrPISO() <= 1)
 // superIbmFoam: with forcing { sharpFlux yes; } the inside cells are a wall
 // for the pressure equation (immersedBoundary::constrainFlux)
 tmp<surfaceScalarField> rAtUf;
-if (ibm.sharpFlux())
+if (ibm.constrainsFlux())
 {
     rAtUf = fvc::interpolate(rAtU(), "interpolate(rAtU)");
     ibm.constrainFlux(phiHbyA, rAtUf.ref(), rAtU());

@@ -12,75 +12,29 @@ Description
     volume-fraction direct-forcing immersed boundary of Wang et al. (2025)
     in pimpleFoam's PIMPLE algorithm, coupled to libsuperDEM.
 
-    In each cell the forcing drives the fluid towards the particle's rigid
-    body velocity U_p = u_p + omega_p x (x - X_p) (eq. 2.5) in proportion
-    to the covered fraction eps (eq. 2.3-2.5), as an implicit source in the
-    momentum matrix A U = H + b - grad p:
-
-        (A + kappa) U = H + b - grad p + kappa U_p,
-        kappa = r eps/(1 - eps)
-
-    With r = A this is the paper's blend U = eps U_p + (1 - eps) u~ (u~ the
-    unforced velocity) exactly, but A contains the time derivative 1/dt, so
-    the converged steady field would depend on the time step: a partly
-    covered cell acts as a porous layer of permeability nu/kappa and a
-    smaller dt makes the body look larger (sphere at Re = 100: C_D 1.26,
-    1.23, 1.18 at maxCo 0.4, 0.8, 3). The default rate is therefore the
-    viscous one, r = beta nu/h^2 (h the cube root of the cell volume): the
-    porous layer is then a fixed fraction of a cell thick at any dt and Re.
-    beta = 28 puts the effective no-slip surface where the Stokes drag of
-    cubic sphere arrays (Zick and Homsy 1982) is matched within 2.5 % at
-    D/dx = 8 for phi = 0.027, 0.0626 and 0.216. `forcing { scale matrix; }`
-    gives the paper's dt-based blend.
-
-    The pressure equation sees the source through rAU = 1/(A + kappa) and
-    HbyA, so the projection keeps U = U_p inside the body and no spurious
-    flux crosses it. The kinematic forcing on the fluid is
-    f = kappa (U_p - U) and the force and torque on particle p (eq. 2.1,
-    2.6) are
+    The parts: particleCellMap finds a particle's covered cells and
+    fractions, particleCoverage keeps them for every particle (and the
+    shares of cells two bodies cover), ibmForcing (run-time selected by
+    forcing { method; }: fractionForcing, wallForcing) adds the implicit
+    source that drives the fluid towards the rigid-body velocity U_p and
+    computes the loads. This class couples them to libsuperDEM: the force
+    and torque on particle p (eq. 2.1, 2.6) are
 
         F_p = -rho_f sum_c f_p,c V_c + rho_f d/dt sum_c eps_p U V_c
         T_p = -rho_f sum_c (x_c - X_p) x f_p,c V_c + (same inner term)
 
-    where the inner terms (Uhlmann 2005; Kempe & Froehlich 2012) account
-    for the fluid carried inside a moving body and keep density ratios near
-    one stable. Fully covered cells use eps = 1 - maxFractionGap, those
-    with a face on a wall patch at most 1 - 0.05 (fractionGap).
-
-    forcing { method wall; } replaces the fraction-weighted rate by one
-    without a calibrated constant (particleCellMap::wallCells): cells whose
-    centre lies inside the body hold U_p (the fully covered rate), and a
-    cell outside next to them gets kappa = nu w_c, which makes the viscous
-    stencil exact for a velocity that grows linearly with the distance d
-    from the surface (d from Superquadric::surfaceDistance). The covered
-    fractions still give ibmVolumeFraction and the inner terms. Stokes
-    drag of the cubic array at phi = 0.0626: -1.54 % at D/dx = 8, -0.05 %
-    at 16 (fraction method with beta = 28: -1.30 % at 8); sphere at D/dx
-    = 8: Re = 10 (20/40/20 d) C_D 4.2814 against 4.2855, Re = 100 (5/15/5
-    d) 1.1621 against 1.1661 (Clift-Grace-Weber 4.258, 1.087).
-
-    sharpFlux yes (with method wall) also makes the body a wall for the
-    pressure equation (constrainFlux, called from pEqn.H): the partly
-    covered cells of the fraction method let fluid through the body (Stokes
-    array: up to 0.11 U h^2 through the faces of cells whose centre is
-    inside; with sharpFlux 2e-8). Sphere, Re = 100, D/dx = 8, 5/15/5 d:
-    C_D 1.1225 (+3.3 %), with Gauss cubic convection 1.1059 (+1.7 %); in
-    20/40/20 d 1.0903 (+0.3 %). Zick-Homsy: -1.48 % at D/dx 8, -0.16 % at
-    16. Tested for fixed and prescribed bodies; free bodies use it as they
-    are (a cell whose centre leaves the body starts from U_p).
+    with f = kappa (U_p - U) the kinematic forcing on the fluid; the inner
+    terms (Uhlmann 2005; Kempe & Froehlich 2012) account for the fluid
+    carried inside a moving body and keep density ratios near one stable.
 
     Motion modes: fixed (eps computed once, no DEM), prescribed (given
     velocity and angular velocity), free (libsuperDEM: fluid load, gravity
     and buoyancy, contacts). Particles are replicated on every processor;
     each processor maps them onto its own cells and the loads are summed.
 
-    Cells shared by two bodies (a contact, a gap narrower than a cell):
-    the covered fractions of all particles are summed; where the sum
-    exceeds 1 (the bodies overlap by the contact's small overlap) each
-    particle's fraction is scaled by 1/sum, so the cell is covered at most
-    once, its forcing rate is that of one fully covered cell and the load
-    of the cell is split between the particles in proportion to their
-    fractions. The same shares weigh the inner terms.
+    Cells shared by two bodies (a contact, a gap narrower than a cell)
+    are covered at most once and their load is split between the bodies
+    (particleCoverage, ibmForcing::loads).
 
     Output: postProcessing/particles/<startTime>/<name>.dat (time series of
     force, torque, C_D, C_L, C_T, position, velocity) for the particles
@@ -96,9 +50,7 @@ Description
     step that is not a positive number, stops the run naming the particle
     that sets the DEM step, before the step is taken; so does a speed at
     which a dry head-on Hertz impact would overlap by more than bedMonitor's
-    maxOverlap (the particles too soft for it: raise youngsModulus). A cell
-    forced by several particles is driven to the kappa-weighted mean of
-    their velocities and its load is split in proportion to their kappa.
+    maxOverlap (the particles too soft for it: raise youngsModulus).
     Every 100 steps (and at every write) the log shows the wall-clock split
     of the steps: the fluid solve with the function objects, mapping
     (covered fractions), forcing, loads, DEM sub-steps and the particles'
@@ -155,7 +107,7 @@ Usage
     }
     forcing                         // (optional)
     {
-        method          fraction;   // fraction | wall (see above)
+        method          fraction;   // fraction | wall (ibmForcing)
         sharpFlux       no;         // method wall: inside cells' faces are walls
         scale           viscous;    // viscous | matrix (fraction: the rate)
         penaltyNumber   28;         // beta of the viscous rate
@@ -206,7 +158,7 @@ Usage
     \endverbatim
 
 SourceFiles
-    immersedBoundary.C          (mapping, forcing, loads, the step)
+    immersedBoundary.C          (mapping, inner momenta, the step)
     immersedBoundaryCoupling.C  (DEM sub-steps, particle update, step limit)
     immersedBoundaryIO.C        (dictionary, restart state, outputs)
     immersedBoundarySteadyStop.C
@@ -224,6 +176,8 @@ SourceFiles
 #include "PtrList.H"
 
 #include "particleCellMap.H"
+#include "particleCoverage.H"
+#include "ibmForcing.H"
 #include "particleInput.H"
 #include "bedMonitor.H"
 #include "stopAtRest.H"
@@ -273,6 +227,12 @@ class immersedBoundary
         //- Maps particles onto cells
         autoPtr<particleCellMap> cellMap_;
 
+        //- The covered cells of each particle
+        autoPtr<particleCoverage> coverage_;
+
+        //- The forcing (forcing { method; }, run-time selected)
+        autoPtr<ibmForcing> forcing_;
+
         //- A moving particle is mapped again once a surface point may have
         //  moved farther than this since its last mapping [m] (0: every
         //  step); volumeFraction { remapTolerance; } times the smallest cell
@@ -286,67 +246,8 @@ class immersedBoundary
         //- The mapped poses came from the restart state
         bool restoredMapping_;
 
-        //- Covered cells and fractions of each particle (this processor)
-        List<DynamicList<label>> cells_;
-        List<DynamicList<scalar>> fractions_;
-
-        //- Cells where each particle forces the fluid (this processor):
-        //  its covered cells, or with the wall method those of
-        //  particleCellMap::wallCells with their rates kappa [1/s]
-        List<DynamicList<label>> forceCells_;
-        List<DynamicList<scalar>> wallRate_;
-
-        //- Forcing of each particle in its forceCells_ [m/s2]
-        List<DynamicList<vector>> forcing_;
-
-        //- forcing { method wall; }: the source of particleCellMap::wallCells
-        //  instead of the covered fraction (eq. 2.3-2.5)
-        bool wallForcing_;
-
-        //- Kinematic viscosity [m2/s]
-        scalar nu_;
-
-        //- forcing { method wall; sharpFlux yes; } (see constrainFlux)
-        bool sharpFlux_;
-
-        //- Cells whose centre lies inside each particle (wall method)
-        List<DynamicList<label>> insideCells_;
-
-        //- Particle whose inside holds each cell's centre, or -1
-        labelList insideOf_;
-
-        //- Diagonal of the unforced momentum matrix in covered cells [1/s]
-        scalarField diagA_;
-
-        //- Forcing rate scale: the viscous rate beta nu/h^2 of each cell
-        //  (true) or the momentum matrix diagonal (false)
-        bool viscousForcing_;
-
-        //- beta of the viscous forcing rate
-        scalar penaltyNumber_;
-
-        //- beta nu/h^2 per cell, h = cube root of the cell volume [1/s]
-        scalarField viscousRate_;
-
-        //- Covered cells use at most eps = 1 - maxFractionGap_
+        //- Fully covered cells use eps = 1 - maxFractionGap_ (ibmForcing)
         scalar maxFractionGap_;
-
-        //- Cells with a face on a wall patch: covered, they use at most
-        //  eps = 1 - wallFractionGap (see fractionGap)
-        boolList wallCell_;
-
-        //- The smallest 1 - eps of a covered cell on a wall patch
-        static constexpr scalar wallFractionGap = 0.05;
-
-        //- Sum over the particles of their covered volume fractions
-        //  (above 1 where two bodies overlap at a contact)
-        scalarField coveredSum_;
-
-        //- The covered volume fraction min(coveredSum_, 1) (output)
-        autoPtr<volScalarField> volumeFraction_;
-
-        //- Total forcing per cell [m/s2] (output)
-        autoPtr<volVectorField> force_;
 
         //- Hydrodynamic force and torque on each particle [N], [N m]
         List<vector> hydroForce_;
@@ -456,10 +357,6 @@ class immersedBoundary
         //  last mapping (bound: centre shift plus angle times radius) [m]
         scalar movedSinceMapping(const label i) const;
 
-        //- The forcing cells (and wall rates) of particle i after its
-        //  covered cells are known
-        void mapForcing(const label i);
-
         //- Sum of eps*u*V and of eps*(x-X)^u*V for particle i
         void innerMomenta(const volVectorField& U, List<vector>& P, List<vector>& L) const;
 
@@ -482,12 +379,6 @@ class immersedBoundary
 
         //- Advance the particles over the fluid step
         void moveParticles(const scalar deltaT);
-
-        //- nu of constant/transportProperties [m2/s]
-        scalar kinematicViscosity() const;
-
-        //- Read the optional forcing dictionary
-        void readForcing();
 
         //- The lubrication entry: the DEM's lubrication of sphere gaps
         //  below the cut-off
@@ -525,17 +416,12 @@ class immersedBoundary
         //- Size the per-particle lists for the particles read
         void sizeParticleLists();
 
-        //- The volume fraction and forcing fields, the covered-cell sums
-        //  and the cells next to wall patches
-        void createFields();
+        //- The covered cells and the forcing of forcing { method; }
+        void createForcing();
 
         //- Log what the scene needs (counts, covered volume, DEM step);
         //  a DEM step the fluid step cannot carry stops the run here
         void reportScene() const;
-
-        //- Share of particle i in its k-th covered cell: its fraction, scaled
-        //  where the bodies' fractions add up above 1 (a contact's overlap)
-        scalar coveredShare(const label i, const label k) const;
 
         //- Add the wall-clock time since the last call to cost_[part]
         void addCost(const costPart part);
@@ -555,29 +441,6 @@ class immersedBoundary
         //- rho_f Uref^2/2 times the projected area pi d^2/4 of particle i:
         //  the force that makes a coefficient (eq. 2.18-2.20)
         scalar forceScale(const label i) const;
-
-        //- Rigid-body velocity of particle i at the point x
-        vector particleVelocity(const label i, const point& x) const;
-
-        //- Rigid-body velocity of particle i at the centre of cell c
-        vector particleVelocity(const label i, const label c) const;
-
-        //- Smallest 1 - eps of cell c: maxFractionGap, or at least
-        //  wallFractionGap in a cell on a wall patch. A body touching the
-        //  wall with a flat face covers such cells fully and its rigid
-        //  motion there points into the wall, which no fluid velocity can
-        //  follow: at the fully covered rate the load grew to 10^4 times
-        //  the body's weight in one step (a cylinder landing on its end)
-        scalar fractionGap(const label c) const
-        {
-            return wallCell_[c]
-              ? max(wallFractionGap, maxFractionGap_)
-              : maxFractionGap_;
-        }
-
-        //- Forcing coefficient kappa of particle i in its k-th forcing
-        //  cell [1/s]
-        scalar forcingCoefficient(const label i, const label k) const;
 
         //- Disallow copies
         immersedBoundary(const immersedBoundary&) = delete;
@@ -601,18 +464,15 @@ public:
             return names_.size() > 0;
         }
 
-        //- True with forcing { method wall; sharpFlux yes; }
-        bool sharpFlux() const
+        //- True if the forcing constrains the pressure equation's fluxes
+        //  (forcing { method wall; sharpFlux yes; })
+        bool constrainsFlux() const
         {
-            return sharpFlux_;
+            return forcing_.valid() && forcing_->constrainsFlux();
         }
 
-        //- The body as a wall for the pressure equation: on every face
-        //  between a cell whose centre lies inside a particle and any other
-        //  cell the predicted flux is the particle's rigid-body flux U_p.S
-        //  and the face coefficient is the smaller rAU of its two cells (the
-        //  inside cell's, ~1/kappa), so no flux crosses the inside cells'
-        //  boundary and the fluid sees it as a wall
+        //- The forcing's constraint of the predicted flux and face
+        //  coefficient of the pressure equation (ibmForcing::constrainFlux)
         void constrainFlux
         (
             surfaceScalarField& phiHbyA,

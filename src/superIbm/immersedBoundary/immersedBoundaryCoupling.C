@@ -201,7 +201,7 @@ Foam::scalar Foam::immersedBoundary::maxDeltaT() const
         }
         // Smallest cell the particle covers (this processor)
         scalar h = GREAT;
-        for (const label c : cells_[i])
+        for (const label c : coverage_->cells(i))
         {
             h = min(h, Foam::cbrt(V[c]));
         }

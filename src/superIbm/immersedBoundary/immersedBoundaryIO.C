@@ -246,92 +246,6 @@ void Foam::immersedBoundary::writeState() const
 }
 
 
-Foam::scalar Foam::immersedBoundary::kinematicViscosity() const
-{
-    const IOdictionary& transport =
-        mesh_.lookupObject<IOdictionary>("transportProperties");
-    return dimensionedScalar("nu", dimViscosity, transport).value();
-}
-
-
-void Foam::immersedBoundary::readForcing()
-{
-    const dictionary fd(dict_().subOrEmptyDict("forcing"));
-    particleInput::checkKeywords
-    (
-        fd, {"method", "scale", "penaltyNumber", "sharpFlux"}
-    );
-    const word method(fd.getOrDefault<word>("method", "fraction"));
-    if (method == "fraction" || method == "wall")
-    {
-        wallForcing_ = (method == "wall");
-    }
-    else
-    {
-        FatalIOErrorInFunction(fd)
-            << "forcing: method '" << method << "': expected fraction or wall"
-            << exit(FatalIOError);
-    }
-    sharpFlux_ = fd.getOrDefault<bool>("sharpFlux", false);
-    if (sharpFlux_ && !wallForcing_)
-    {
-        FatalIOErrorInFunction(fd)
-            << "forcing: sharpFlux needs method wall"
-            << exit(FatalIOError);
-    }
-    if (sharpFlux_)
-    {
-        insideOf_.setSize(mesh_.nCells(), -1);
-    }
-    const word scale(fd.getOrDefault<word>("scale", "viscous"));
-    if (scale == "viscous")
-    {
-        viscousForcing_ = true;
-    }
-    else if (scale == "matrix")
-    {
-        viscousForcing_ = false;
-    }
-    else
-    {
-        FatalIOErrorInFunction(fd)
-            << "forcing: scale '" << scale << "': expected viscous or matrix"
-            << exit(FatalIOError);
-    }
-    penaltyNumber_ = fd.getOrDefault<scalar>("penaltyNumber", penaltyNumber_);
-    if (!(penaltyNumber_ > 0))
-    {
-        FatalIOErrorInFunction(fd)
-            << "forcing: penaltyNumber " << penaltyNumber_
-            << " must be positive" << exit(FatalIOError);
-    }
-    if (!viscousForcing_)
-    {
-        if (wallForcing_)
-        {
-            FatalIOErrorInFunction(fd)
-                << "forcing: method wall needs scale viscous"
-                << exit(FatalIOError);
-        }
-        diagA_.setSize(mesh_.nCells(), Zero);
-        return;
-    }
-
-    nu_ = kinematicViscosity();
-    viscousRate_ = penaltyNumber_*nu_/pow(mesh_.V().field(), 2.0/3.0);
-    if (wallForcing_)
-    {
-        Info<< "immersedBoundary: wall forcing (cells with centres inside"
-            << " hold U_p, the next cells nu w, nu = " << nu_ << " m2/s)" << nl;
-    }
-    else
-    {
-        Info<< "immersedBoundary: forcing rate " << penaltyNumber_
-            << " nu/h^2 (nu = " << nu_ << " m2/s)" << nl;
-    }
-}
-
-
 void Foam::immersedBoundary::readLubrication()
 {
     const dictionary& dict = dict_();
@@ -371,7 +285,7 @@ void Foam::immersedBoundary::readLubrication()
         }
     }
     const scalar h = Foam::cbrt(gMin(mesh_.V().field()));
-    s.viscosity = rhoFluid_*kinematicViscosity();
+    s.viscosity = rhoFluid_*ibmForcing::kinematicViscosity(mesh_);
     s.cutoff = cutoffCells*h;
     dem_.setLubrication(s);
     Info<< "immersedBoundary: lubrication of sphere gaps below "
