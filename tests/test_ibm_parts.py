@@ -76,7 +76,7 @@ def wall(tmp_path_factory):
     return parts_run(tmp_path_factory.mktemp("wall"), "method wall;")
 
 
-def test_shared_cells_are_covered_once(fraction):
+def test_overlapping_spheres_cover_their_union_once(fraction):
     out, _ = fraction
     assert out["sharedCells"] > 0
     assert out["maxVolumeFraction"] <= 1 + 1e-12

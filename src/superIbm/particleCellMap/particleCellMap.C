@@ -330,7 +330,7 @@ void Foam::particleCellMap::coveredBy
 }
 
 
-void Foam::particleCellMap::wallCells
+void Foam::particleCellMap::surfaceCells
 (
     const superDEM::Superquadric& shape,
     const Eigen::Vector3d& X,

@@ -170,8 +170,8 @@ public:
             DynamicList<scalar>& fractions
         ) const;
 
-        //- The cells of the wall forcing of the shape (forcing { method
-        //  wall; } of immersedBoundary): every cell whose centre lies inside
+        //- The cells at the surface of the shape, which wallForcing forces
+        //  (forcing { method wall; }): every cell whose centre lies inside
         //  (weight -1) and every cell whose centre lies outside next to one
         //  (face neighbour, also across processor boundaries) with the
         //  weight
@@ -183,7 +183,7 @@ public:
         //  inside neighbours hold U_p at their centres instead of the
         //  profile's value there. `margin` widens the search around the
         //  bounding sphere (at least the size of a cell near the surface).
-        void wallCells
+        void surfaceCells
         (
             const superDEM::Superquadric& shape,
             const Eigen::Vector3d& X,

@@ -42,7 +42,7 @@ void Foam::wallForcing::mapCells
     }
     reduce(margin, maxOp<scalar>());
     DynamicList<scalar> weights;
-    cellMap.wallCells(shape, X, R, margin, cells_[i], weights);
+    cellMap.surfaceCells(shape, X, R, margin, cells_[i], weights);
 
     // Inside cells hold U_p (the fully covered rate); a cell outside gets
     // the rate nu w, which grows without bound as its centre nears the

@@ -8,7 +8,7 @@ Class
     Foam::wallForcing
 
 Description
-    A forcing without a calibrated constant (particleCellMap::wallCells):
+    A forcing without a calibrated constant (particleCellMap::surfaceCells):
     cells whose centre lies inside the body hold U_p (the fully covered
     rate), and a cell outside next to them gets kappa = nu w_c, which makes
     the viscous stencil exact for a velocity that grows linearly with the
