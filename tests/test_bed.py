@@ -78,6 +78,9 @@ def test_small_bed_fluidises_at_its_weight(fluidised):
     plateau = [r for r in rows if r["quantity"].startswith("dP plateau") and
                "weight/area" in r["quantity"]]
     assert plateau and float(plateau[0]["value"]) > 0
+    # the taps weigh the particles between them: at most the whole bed
+    below = [r for r in rows if r["quantity"].endswith("below the tap")]
+    assert below and 0 < float(below[0]["reference"]) <= float(plateau[0]["reference"])
     assert (case / "postProcessing/bed/pressure.png").is_file()
     assert (case / "postProcessing/bed/snapshot.png").is_file()
 

@@ -60,7 +60,22 @@ def fixed_bed(case, shape, width):
     return s["height_half"], 1 - volume / (width * width * s["height_half"]), s["d_eq"]
 
 
-def plot_pressure(out, t, dp, levels, weight, ergun_fn):
+def tap_fraction(case, level):
+    """Mean fraction of the particles whose centre lies below the upper tap
+    over the written states of the second half of the level (u, t0, t1, ...);
+    None without states there."""
+    tap = float(entry(case, "system/bedParameters", "tapHeight"))
+    t0, t1 = level[1], level[2]
+    times = bed.state_times(case, t0 + 0.5 * (t1 - t0), t1)
+    if not times:
+        return None
+    return float(np.mean([(packing.read_state(case, t)["position"][:, 2] < tap).mean()
+                          for t in times]))
+
+
+def plot_pressure(out, t, dp, levels, weight, ergun_fn, below=None):
+    """ΔP(t) and ΔP(U); below: (U, weight per area of the particles below
+    the upper tap) of the top level, if known."""
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
     ax[0].plot(t, dp, lw=0.6)
     ax[0].axhline(weight, color="k", ls="--", label="weight / area")
@@ -72,9 +87,12 @@ def plot_pressure(out, t, dp, levels, weight, ergun_fn):
     uu = np.linspace(0, max(1.6, u.max() if len(u) else 1.6), 100)
     ax[1].plot(uu, np.minimum(ergun_fn(uu), 1e9), label="Ergun (bed's voidage)")
     ax[1].axhline(weight, color="k", ls="--", label="weight / area")
-    ax[1].set(xlabel="U [m/s]", ylabel="ΔP [Pa]", ylim=(0, 1.4 * weight),
+    if below is not None:
+        ax[1].plot([below[0]], [below[1]], "k_", ms=18, mew=2,
+                   label="weight / area below the tap")
+    ax[1].set(xlabel="U [m/s]", ylabel="ΔP [Pa]", ylim=(0, 1.7 * weight),
               title="ΔP(U), mean of each step's second half")
-    ax[1].legend()
+    ax[1].legend(loc="upper left", fontsize=8)
     fig.tight_layout()
     fig.savefig(out / "pressure.png", dpi=110)
     plt.close(fig)
@@ -176,6 +194,7 @@ def main(case):
     levels = bed.window_means(t, dp, windows, end_time)
     u_mf_ref = bed.wen_yu_umf(d_eq, rho_p, RHO_F, MU)
 
+    below_tap = None
     rows = [["case", "quantity", "value", "reference", "error_percent",
              "tolerance_percent", "pass"]]
     name = f"vollmariBed-{kind}"
@@ -204,6 +223,14 @@ def main(case):
                                     top[3], weight, PLATEAU_TOL))
         rows.append(bed.summary_row(name, f"dP plateau U {top[0]:g} [Pa] vs weight less "
                                     "buoyancy", top[3], net_weight, PLATEAU_TOL))
+        # The taps weigh only the particles between them: in a column a few
+        # d wide the slugs carry a part of the bed above the upper tap
+        below = tap_fraction(case, top)
+        if below is not None:
+            below_tap = (top[0], below * weight)
+            rows.append(bed.summary_row(name, f"dP plateau U {top[0]:g} [Pa] vs weight/area "
+                                        "below the tap", top[3], below * weight,
+                                        PLATEAU_TOL))
         if len(fixed) >= 2:
             u_mf = bed.fluidisation_velocity(fixed, top[3])
             rows.append(bed.summary_row(name, "U_mf [m/s] vs Wen-Yu", u_mf, u_mf_ref,
@@ -246,7 +273,7 @@ def main(case):
                                         None, None))
     with open(out / "summary.csv", "w", newline="") as f:
         csv.writer(f).writerows(rows)
-    plot_pressure(out, t, dp, levels, weight, ergun_fn)
+    plot_pressure(out, t, dp, levels, weight, ergun_fn, below_tap)
 
     fig, ax = plt.subplots(figsize=(6, 3.5))
     ax.plot(series["time"], series["zMean"], label="mean")
