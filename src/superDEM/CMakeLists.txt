@@ -81,14 +81,6 @@ install(TARGETS superDEM
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
-# Settled-bed benchmark for instruction counts (benchmark/benchmarkBed.C)
-option(SUPERDEM_BUILD_BENCHMARK "Build the benchmarkBed executable" ON)
-if(SUPERDEM_BUILD_BENCHMARK)
-    add_executable(benchmarkBed benchmark/benchmarkBed.C)
-    target_link_libraries(benchmarkBed PRIVATE superDEM)
-    target_compile_options(benchmarkBed PRIVATE -Wall -Wextra)
-endif()
-
 if(SUPERDEM_BUILD_TESTS)
     enable_testing()
     find_package(GTest REQUIRED)

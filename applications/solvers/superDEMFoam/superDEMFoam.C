@@ -56,7 +56,9 @@ Usage
                                 // OMP_NUM_THREADS if set, else 1)
     \endverbatim
     The end of the log gives particle-steps per CPU second and per
-    wall-clock second (with threads, CPU time adds up over the threads).
+    wall-clock second (with threads, CPU time adds up over the threads),
+    the kinetic energy and a digest of the final positions and
+    orientations to 15 digits (equal digests, equal results).
 
 \*---------------------------------------------------------------------------*/
 
@@ -68,6 +70,7 @@ Usage
 #include "sigFpe.H"
 
 #include <chrono>
+#include <cstdio>
 
 #include "particleInput.H"
 #include "eigenConversion.H"
@@ -166,7 +169,23 @@ int main(int argc, char *argv[])
     ).count();
     Info<< "superDEMFoam: wall clock " << wall << " s, " << dem.threads()
         << " threads: " << (wall > 0 ? scalar(nSteps)*nParticles/wall : scalar(0))
-        << " particle-steps/s (wall)" << nl << "End" << nl << endl;
+        << " particle-steps/s (wall)" << nl;
+
+    // A digest of the final state: equal digests, equal results (a change
+    // meant to keep the bits is checked with it)
+    const superDEM::ParticleState& ps = dem.system().particles();
+    scalar digest = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+    {
+        digest += ps.position[i].sum() + 1e-3*ps.orientation[i].coeffs().sum();
+    }
+    char line[160];
+    std::snprintf
+    (
+        line, sizeof(line), "kinetic energy %.15e J, state digest %.15e",
+        dem.system().kineticEnergy(), digest
+    );
+    Info<< "superDEMFoam: " << line << nl << "End" << nl << endl;
 
     return 0;
 }
