@@ -6,6 +6,7 @@ heights.csv, orientation.csv, drag.csv and PNG plots.
 Usage: python bedSummary.py <case>"""
 
 import csv
+import functools
 import os
 import subprocess
 import sys
@@ -60,17 +61,24 @@ def fixed_bed(case, shape, width):
     return s["height_half"], 1 - volume / (width * width * s["height_half"]), s["d_eq"]
 
 
-def tap_fraction(case, level):
-    """Mean fraction of the particles whose centre lies below the upper tap
-    over the written states of the second half of the level (u, t0, t1, ...);
-    None without states there."""
-    tap = float(entry(case, "system/bedParameters", "tapHeight"))
-    t0, t1 = level[1], level[2]
+@functools.lru_cache(maxsize=None)
+def late_states(case, t0, t1):
+    """The written times of the second half of the window [t0, t1] and the
+    particles pooled over them (None without a time); read once for the
+    rows and histograms that use the same window."""
     times = bed.state_times(case, t0 + 0.5 * (t1 - t0), t1)
-    if not times:
+    return times, (bed.pooled_states(case, times) if times else None)
+
+
+def tap_fraction(case, level):
+    """Fraction of the particles whose centre lies below the upper tap,
+    pooled over the written states of the second half of the level
+    (u, t0, t1, ...); None without states there."""
+    tap = float(entry(case, "system/bedParameters", "tapHeight"))
+    _, pooled = late_states(case, level[1], level[2])
+    if pooled is None:
         return None
-    return float(np.mean([(packing.read_state(case, t)["position"][:, 2] < tap).mean()
-                          for t in times]))
+    return float((pooled["position"][:, 2] < tap).mean())
 
 
 def plot_pressure(out, t, dp, levels, weight, ergun_fn, below=None):
@@ -238,9 +246,8 @@ def main(case):
     # Heights and orientations over the second half of the last completed window
     if levels:
         u, t0, t1 = levels[-1][:3]
-        times = bed.state_times(case, t0 + 0.5 * (t1 - t0), t1)
+        times, pooled = late_states(case, t0, t1)
         if times:
-            pooled = bed.pooled_states(case, times)
             z = pooled["position"][:, 2]
             rows.append(bed.summary_row(name, f"mean particle height U {u:g} [m]",
                                         float(z.mean()), None, None))
