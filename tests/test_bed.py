@@ -156,7 +156,7 @@ def two_spheres_case(tmp_path, overlap, series=None):
                  f"    right {body.format(1.015 + x)}\n}}\n")
     text = text[:text.index("particles\n{")] + particles
     if series is not None:
-        text = text.replace("materials\n", f"particleSeries {series};\n\nmaterials\n", 1)
+        cases.set_entry(case / "system/controlDict", "functions/particles/particles", series)
     props.write_text(text.replace("rhoFluid        1;",
                                   "rhoFluid        1;\nmaxInitialOverlap 0.2;"))
     return case
@@ -184,7 +184,7 @@ def test_shared_cells_are_covered_once(tmp_path):
 
 
 def test_particle_series_names_must_exist(tmp_path):
-    """particleSeries naming no particle stops the run, naming the entry."""
+    """particleLoads naming no particle stops the run, naming the entry."""
     case = two_spheres_case(tmp_path, 0.0, series="(left middle)")
-    with pytest.raises(RuntimeError, match="particleSeries: no particle named middle"):
+    with pytest.raises(RuntimeError, match="particles: no particle named middle"):
         cases.run(case, "superIbmFoam")

@@ -1,7 +1,7 @@
 """A free sphere settling onto the floor of a closed box ends its run by
-stopAtRest (tutorials/settlingSphere on a coarse mesh), a bad stopAtRest
-entry stops superIbmFoam with a FOAM FATAL IO ERROR naming it, and the
-references of the tutorial's summary."""
+the particlesAtRest condition of runTimeControl (tutorials/settlingSphere
+on a coarse mesh), a bad condition stops superIbmFoam with a FOAM FATAL IO
+ERROR naming it, and the references of the tutorial's summary."""
 
 import math
 
@@ -13,7 +13,7 @@ from superibm.particles import particle_series
 from test_bad_input import fails
 
 D = 0.01        # the tutorial's sphere diameter [m]
-SPEED = 1e-3    # its stopAtRest speed [m/s]
+SPEED = 1e-3    # its particlesAtRest speed [m/s]
 WINDOW = 0.05   # and window [s]
 END = 1.0       # endTime: only a cap
 
@@ -31,7 +31,7 @@ def coarse_case(dest):
 def test_stop_at_rest_ends_the_run_on_the_floor(tmp_path):
     case = coarse_case(tmp_path / "coarse")
     log = cases.run(case, "superIbmFoam").read_text()
-    assert "stopAtRest: every free particle slower than" in log
+    assert "particlesAtRest: every free particle slower than" in log
     s = particle_series(case, "sphere")
     t_end = s["Time"][-1]
     # it fell (4.5 d, landing at 0.22 s) and stopped well before the cap
@@ -53,19 +53,42 @@ def test_stop_at_rest_ends_the_run_on_the_floor(tmp_path):
 
 
 @pytest.mark.parametrize("entry, message", [
-    ("stopAtRest { speed 1e-3; windw 0.05; }", "Unknown entry 'windw'"),
-    ("stopAtRest { speed -1; window 0.05; }", "stopAtRest: speed -1 must be positive"),
-    ("stopAtRest { speed 1e-3; window 0; }", "stopAtRest: window 0 must be positive"),
-    ("stopAtRest { speed 1e-3; }", "'window'"),
+    ("speed 1e-3; windw 0.05;", "Unknown entry 'windw'"),
+    ("speed -1; window 0.05;", "particlesAtRest: speed -1 must be positive"),
+    ("speed 1e-3; window 0;", "particlesAtRest: window 0 must be positive"),
+    ("speed 1e-3;", "'window'"),
 ])
-def test_bad_stop_at_rest_entry_stops(tmp_path, entry, message):
+def test_bad_rest_condition_stops(tmp_path, entry, message):
     case = coarse_case(tmp_path / "bad")
-    props = case / "constant/particleProperties"
-    text = props.read_text()
-    start = text.index("stopAtRest")
-    props.write_text(text[:start] + entry + text[text.index("}", start) + 1:])
+    ctrl = case / "system/controlDict"
+    text = ctrl.read_text()
+    start = text.index("type            particlesAtRest;")
+    ctrl.write_text(text[:start] + "type particlesAtRest; " + entry
+                    + text[text.index("}", start):])
     fails(case, "superIbmFoam", "FOAM FATAL IO ERROR", message)
-    assert not (case / "postProcessing/particles").exists()
+    assert not [p for p in case.iterdir() if cases._is_number(p.name) and float(p.name) > 0]
+
+
+@pytest.mark.parametrize("entry, message", [
+    ("stopAtRest { speed 1e-3; window 0.05; }", "stopAtRest: the stop is a condition"),
+    ("steadyState { tolerance 1e-3; window 5; }", "steadyState: the stop is a condition"),
+])
+def test_a_stop_in_particle_properties_names_its_new_place(tmp_path, entry, message):
+    case = coarse_case(tmp_path / "moved")
+    props = case / "constant/particleProperties"
+    props.write_text(props.read_text().replace("\nmaterials", f"\n{entry}\n\nmaterials", 1))
+    fails(case, "superIbmFoam", "FOAM FATAL IO ERROR", message)
+
+
+def test_steady_drag_refuses_free_particles(tmp_path):
+    case = coarse_case(tmp_path / "free")
+    ctrl = case / "system/controlDict"
+    text = ctrl.read_text()
+    start = text.index("type            particlesAtRest;")
+    ctrl.write_text(text[:start] + "type steadyDrag; tolerance 1e-3; window 5;"
+                    + text[text.index("}", start):])
+    fails(case, "superIbmFoam", "FOAM FATAL IO ERROR",
+          "is for fixed or prescribed particles only")
 
 
 def test_references_of_the_summary():

@@ -51,8 +51,9 @@ def test_case_files(tmp_path):
     props = (d / "constant/particleProperties").read_text()
     u = 90 * sp.NU / sp.equivalent_diameter("cylinder")
     assert f"Uref            {u:.10g};" in props
-    assert "steadyState" in props and "epsilon1        0.0001;" in props
+    assert "epsilon1        0.0001;" in props
     ctrl = (d / "system/controlDict").read_text()
+    assert "type            steadyDrag;" in ctrl and "tolerance       0.001;" in ctrl
     dx = c.d / 8
     # viscous cap nu dt/dx^2 = 1 (the run blows up beyond ~10)
     assert f"maxDeltaT       {dx * dx / sp.NU:.8g};" in ctrl
@@ -60,7 +61,7 @@ def test_case_files(tmp_path):
     low = sp.Case(shape="sphere", re=0.1, steady_stop=False).write(tmp_path / "low")
     assert "steadyState;" in (low / "system/fvSchemes").read_text()
     assert "consistent          yes;" in (low / "system/fvSolution").read_text()
-    assert "steadyState" not in (low / "constant/particleProperties").read_text()
+    assert "steadyDrag" not in (low / "system/controlDict").read_text()
 
 
 def test_steady_window_spread():

@@ -71,6 +71,7 @@ def make_case(dest, moving, re_, res, courant, forcing):
                               .replace("inletValue      uniform (0 0 0)",
                                        f"inletValue      uniform {far}"))
     set_entries(dest / "constant/transportProperties", [("nu", 1.0 / re_)])
+    cases.remove_functions(dest, "stop")
     set_entries(dest / "system/controlDict",
                 [("endTime", END), ("deltaT", courant / res), ("adjustTimeStep", "no"),
                  ("writeControl", "runTime"), ("writeInterval", END)])

@@ -307,7 +307,6 @@ class ArrayCase:
 
 rhoFluid        1;
 vtkSegments     0;
-particleSeries  (".*");         // every particle's loads: read_loads sums them
 {FORCING}
 
 coefficients {{ Uref 1; dragDirection (1 0 0); liftDirection (0 1 0); }}
@@ -397,6 +396,12 @@ writeCompression off;
 timeFormat      general;
 timePrecision   8;
 runTimeModifiable false;
+
+functions
+{{
+    // every particle's loads: read_loads sums them
+    particles {{ type particleLoads; libs ("libsuperIbm.so"); particles (".*"); }}
+}}
 """
 
     def write(self, dest):

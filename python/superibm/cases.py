@@ -73,6 +73,14 @@ def set_entry(dict_file, key, value):
                    check=True, env=foam_env(), capture_output=True)
 
 
+def remove_functions(case, *names):
+    """Remove the function objects `names` from the case's controlDict."""
+    for name in names:
+        subprocess.run(["foamDictionary", str(Path(case) / "system/controlDict"), "-entry",
+                        f"functions/{name}", "-remove"],
+                       check=True, env=foam_env(), capture_output=True)
+
+
 def number_of_cells(case):
     owner = Path(case) / "constant" / "polyMesh" / "owner"
     head = owner.read_bytes()[:4096].decode("ascii", errors="replace")  # ascii or binary

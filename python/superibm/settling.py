@@ -100,7 +100,7 @@ def plateau(series, d):
 
 
 def speeds(series, radius):
-    """The speed stopAtRest judges at every step: the larger of |u| and
+    """The speed particlesAtRest judges at every step: the larger of |u| and
     |omega| radius (radius the bounding radius, d/2 for a sphere)."""
     u = np.sqrt(series["Ux"] ** 2 + series["Uy"] ** 2 + series["Uz"] ** 2)
     w = np.sqrt(series["wx"] ** 2 + series["wy"] ** 2 + series["wz"] ** 2)

@@ -198,7 +198,7 @@ class Case:
             raise ValueError("algorithm is transient or simple")
         self.algorithm = algorithm
         self.max_viscous_number = float(max_viscous_number)
-        # write the steadyState entry (the solver ends once steady)
+        # keep the tutorial's steadyDrag stop (the solver ends once steady)
         self.steady_stop = bool(steady_stop)
         # initial field: Stokes flow past the equivalent sphere for the
         # SIMPLE path (see initial.py), the uniform stream otherwise
@@ -273,7 +273,7 @@ class Case:
         return max(0.75, (half + 2 * self.dx) / self.d)
 
     # file contents
-    def particle_dict(self, steady_entry):
+    def particle_dict(self):
         kind, size, e1, e2 = SHAPES[self.shape]
         if kind == "sphere":
             geom = f"shape           sphere;\n        diameter        {size:g};"
@@ -284,12 +284,6 @@ class Case:
                     f"        epsilon1        {e1:g};\n"
                     f"        epsilon2        {e2:g};")
         axis, deg = orientation(self.angle)
-        steady = ""
-        if steady_entry:
-            steady = (f"\n// End the run once (max - min)/|mean| of C_D over the last"
-                      f" `window`\n// convective times d/U is below `tolerance`\n"
-                      f"steadyState\n{{\n    tolerance       {self.steady_tolerance:g};\n"
-                      f"    window          {self.steady_window:g};\n}}\n")
         return f"""FoamFile
 {{
     version     2.0;
@@ -309,7 +303,7 @@ coefficients
     dragDirection   (1 0 0);
     liftDirection   (0 1 0);
 }}
-{steady}
+
 materials
 {{
     solid
@@ -447,7 +441,7 @@ relaxationFactors
                             ignore=shutil.ignore_patterns(
                                 "processor*", "log.*", "postProcessing", "[1-9]*",
                                 "polyMesh", "README.md", "Allrun", "Allclean", "summary"))
-        (dest / "constant/particleProperties").write_text(self.particle_dict(self.steady_stop))
+        (dest / "constant/particleProperties").write_text(self.particle_dict())
         (dest / "system/blockMeshDict").write_text(self.mesh_dict())
         (dest / "system/fvSolution").write_text(self.fv_solution())
         (dest / "system/fvSchemes").write_text(self.fv_schemes())
@@ -468,7 +462,39 @@ relaxationFactors
                            ("maxDeltaT", f"{max_dt:.8g}"), ("writeControl", "adjustable"),
                            ("writeInterval", f"{end:.8g}"), ("stopAt", "endTime")]:
             _set(ctrl, key, value)
+        self._set_stop(ctrl)
         return dest
+
+    def _set_stop(self, ctrl):
+        """The tutorial's steadyDrag stop, the last function object of its
+        controlDict, with this case's tolerance and window, or none
+        (steady_stop off)."""
+        text = ctrl.read_text()
+        text = text[:text.index("\n    stop\n") + 1]
+        if self.steady_stop:
+            text += STEADY_STOP.format(tolerance=self.steady_tolerance,
+                                       window=self.steady_window)
+        ctrl.write_text(text + "}\n")
+
+
+STEADY_STOP = """    stop
+    {{
+        // End the run once the drag has settled: the range of every C_D
+        // over the last `window` convective times d/Uref and its change
+        // still to come are below `tolerance` (relative)
+        type            runTimeControl;
+        libs            ("libutilityFunctionObjects.so");
+        conditions
+        {{
+            drag
+            {{
+                type            steadyDrag;
+                tolerance       {tolerance:g};
+                window          {window:g};
+            }}
+        }}
+    }}
+"""
 
 
 def _set(path, key, value):

@@ -1,8 +1,8 @@
 """The steady path for fixed bodies: stop a run once the drag has settled.
 
-Criterion (that of the `steadyState { tolerance; window; }` entry of
-constant/particleProperties, on which superIbmFoam itself writes and ends;
-`estimate` here and immersedBoundary::estimateSteady there are the same
+Criterion (that of the `steadyDrag` condition of a runTimeControl
+function object in system/controlDict, on which superIbmFoam itself writes
+and ends; `estimate` here and steadyDrag::estimateSteady there are the same
 computation): with W = `window` convective times d/U, for every particle
 
   - the range (max - min)/|mean| of C_D over the last W, and
@@ -113,8 +113,8 @@ def run_to_steady(case, t_conv, window, tolerance, app="superIbmFoam",
         raise RuntimeError(f"{app} failed in {case}:\n{tail}")
     series = _series(case)
     # the solver's own stop decides when it ran; the same criterion on the
-    # written series otherwise (a run without the steadyState entry)
-    stopped = "immersedBoundary: steady at" in (case / log).read_text()
+    # written series otherwise (a run without the steadyDrag condition)
+    stopped = "steadyDrag: steady at" in (case / log).read_text()
     steady = stopped or (bool(series) and all(is_steady(t, cd, window * t_conv, tolerance)
                                               for t, cd in series.values()))
     return {"wall_time": wall, "steady": steady}

@@ -184,7 +184,7 @@ def finished(name, case, runs=RUNS):
         stored.setdefault("forcing", "fraction")
         stored.setdefault("convection", "auto")
         # the first runs stopped from Python (`monitor`) on the range
-        # criterion the solver's steadyState entry took over
+        # criterion the solver's steadyDrag condition took over
         if stored.pop("monitor", None) is not None:
             stored.setdefault("steady_stop", True)
         # SIMPLE-C runs before the stop estimated the change still to come

@@ -157,20 +157,16 @@ int main(int argc, char *argv[])
             }
         }
 
-        // superIbmFoam: hydrodynamic loads -> DEM sub-steps -> new eps;
-        // the steady-state stop and stopAtRest end the run here, and the
-        // particle state is written with the fields
-        if (ibm.update(U))
-        {
-            runTime.writeAndEnd();
-        }
-        ibm.write();
+        // superIbmFoam: hydrodynamic loads -> DEM sub-steps -> new eps
+        // (the particle state is a registered object written with the
+        // fields; the stops are runTimeControl conditions)
+        ibm.update(U);
 
         // superIbmFoam: jump along a slowly decaying mode (steady only);
-        // the steady stop then judges the iterations after the jump
+        // steadyDrag then judges the iterations after the jump
         if (extrapolation.update(U, p, phi))
         {
-            ibm.restartSteadyState();
+            ibm.noteIterationJump();
         }
 
         runTime.write();

@@ -10,6 +10,34 @@ License
 #include "unitConversion.H"
 #include "Time.H"
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(immersedBoundary, 0);
+}
+
+
+// * * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
+
+const Foam::immersedBoundary& Foam::immersedBoundary::lookup
+(
+    const objectRegistry& obr,
+    const dictionary& dict
+)
+{
+    const immersedBoundary* ibm =
+        obr.findObject<immersedBoundary>("immersedBoundary");
+    if (!ibm || !ibm->active())
+    {
+        FatalIOErrorInFunction(dict)
+            << dict.dictName() << ": needs the particles of superIbmFoam"
+            << " (constant/particleProperties)" << exit(FatalIOError);
+    }
+    return *ibm;
+}
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::immersedBoundary::mapParticles(const bool movingOnly)
@@ -94,6 +122,12 @@ void Foam::immersedBoundary::innerMomenta
 Foam::scalar Foam::immersedBoundary::equivalentDiameter(const label i) const
 {
     return dem_.system().particleShape(i).volumeEquivalentDiameter();
+}
+
+
+Foam::scalar Foam::immersedBoundary::dragCoefficient(const label i) const
+{
+    return (hydroForce_[i] & dragDir_)/forceScale(i);
 }
 
 
@@ -185,6 +219,17 @@ void Foam::immersedBoundary::reportScene() const
 
 Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
 :
+    regIOobject
+    (
+        IOobject
+        (
+            "immersedBoundary",
+            U.time().timeName(),
+            U.mesh(),
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        )
+    ),
     mesh_(U.mesh()),
     dict_(),
     rhoFluid_(1),
@@ -213,10 +258,8 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     costSteps_(0),
     lastCostReport_(0),
     vtkSegments_(16),
-    steadyTolerance_(0),
-    steadyWindow_(0),
-    jumped_(false),
-    stopAtRest_()
+    writtenTimeIndex_(-1),
+    iterationJumps_(0)
 {
     IOobject io
     (
@@ -234,6 +277,7 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     }
 
     dict_.reset(new IOdictionary(io));
+    checkMovedEntries();
     readParticles();
     dem_.setGravity(toEigen(gravity_));
     dem_.setFluidDensity(rhoFluid_);
@@ -243,17 +287,6 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     readState();
     createForcing();
     readLubrication();
-    readSteadyState();
-    if (dict_().found("stopAtRest"))
-    {
-        stopAtRest_.reset
-        (
-            new stopAtRest
-            (
-                dict_().subDict("stopAtRest"), dem_, mesh_.time().value()
-            )
-        );
-    }
 
     mapParticles(false);
 
@@ -278,8 +311,8 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
             )
         );
     }
-    openOutputs();
     writeShapes();
+    writtenTimeIndex_ = mesh_.time().timeIndex();
     clock_.timeIncrement();
 }
 
@@ -317,11 +350,11 @@ void Foam::immersedBoundary::constrainFlux
 }
 
 
-bool Foam::immersedBoundary::update(const volVectorField& U)
+void Foam::immersedBoundary::update(const volVectorField& U)
 {
     if (!active())
     {
-        return false;
+        return;
     }
 
     const scalar deltaT = mesh_.time().deltaTValue();
@@ -363,37 +396,41 @@ bool Foam::immersedBoundary::update(const volVectorField& U)
     }
 
     // Loads of the step and the particle state at its end
-    writeOutputs();
+    logLoads();
     if (bed_.valid())
     {
         bed_->write(dem_, hydroForce_);
     }
 
-    const bool stop =
-        updateSteadyStop()
-     || (stopAtRest_.valid() && stopAtRest_->atRest(dem_, mesh_.time().value()));
-    addCost(costPart::output);
-    return stop;
-}
-
-
-void Foam::immersedBoundary::write()
-{
-    if (!active())
-    {
-        return;
-    }
-    if (mesh_.time().writeTime())
-    {
-        writeState();
-        writeShapes();
-    }
     addCost(costPart::output);
     reportCost();
 }
 
 
-void Foam::immersedBoundary::addCost(const costPart part)
+bool Foam::immersedBoundary::writeObject
+(
+    IOstream::streamFormat,
+    IOstream::versionNumber,
+    IOstream::compressionType,
+    const bool
+) const
+{
+    const Time& runTime = mesh_.time();
+    if (!active() || writtenTimeIndex_ == runTime.timeIndex())
+    {
+        return true;
+    }
+    writtenTimeIndex_ = runTime.timeIndex();
+    // The fluid step before this call is not the particles' output
+    clock_.timeIncrement();
+    writeState();
+    writeShapes();
+    addCost(costPart::output);
+    return true;
+}
+
+
+void Foam::immersedBoundary::addCost(const costPart part) const
 {
     cost_[part] += clock_.timeIncrement();
 }

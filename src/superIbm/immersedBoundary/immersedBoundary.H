@@ -36,16 +36,19 @@ Description
     are covered at most once and their load is split between the bodies
     (particleCoverage, ibmForcing::loads).
 
-    Output: postProcessing/particles/<startTime>/<name>.dat (time series of
-    force, torque, C_D, C_L, C_T, position, velocity) for the particles
-    named by particleSeries, the field ibmVolumeFraction (the covered
+    Output: the field ibmVolumeFraction (the covered
     fraction, at most 1) with the fields, the particle state of all
     particles in <time>/uniform/particleState (exact restarts; one file per
     written time), the particle shapes VTK/particles_<time>.vtp (with their
-    velocity) in VTK/particles.vtp.series, and with free particles the bed
+    velocity) in VTK/particles.vtp.series (both written by writeObject: the
+    class is a registered object of the mesh, written with the fields at
+    every write time, also when a runTimeControl ends the run, and found
+    by the run-time conditions steadyDrag and particlesAtRest through
+    lookup), and with free particles the bed
     series postProcessing/bed/<startTime>/bed.dat of bedMonitor, which also
     stops the run if a particle is lost, leaves the mesh, turns NaN or
-    overlaps too much. A fluid step that needs more than maxSubSteps DEM
+    overlaps too much. Time series of single particles' loads are the
+    function object particleLoads. A fluid step that needs more than maxSubSteps DEM
     sub-steps (a runaway speed, a tiny or very stiff particle), or a DEM
     step that is not a positive number, stops the run naming the particle
     that sets the DEM step, before the step is taken; so does a speed at
@@ -82,10 +85,6 @@ Usage
         minimumGap  1e-3;           // (of the smallest cell), held at the value
     }                               // of minimumGap R* below it (Lubrication.H)
     vtkSegments     16;             // VTK/particles_<t>.vtp resolution, 0: none
-    particleSeries  (".*");         // names (regular expressions) of the
-                                    // particles with a .dat time series;
-                                    // default all if at most 20 particles,
-                                    // else none
     bedMonitor      { writeInterval 1; maxOverlap 0.25; }  // (optional)
 
     coefficients                    // for C_D, C_L, C_T (optional)
@@ -113,20 +112,6 @@ Usage
         penaltyNumber   28;         // beta of the viscous rate
     }
     maxFractionGap  1e-6;           // fully covered: eps = 1 - gap (optional)
-
-    steadyState                     // (optional) write and end once steady:
-    {                               // over the last `window` convective times
-        tolerance       1e-3;       // d/Uref the range of every particle's
-        window          5;          // C_D is below tolerance*|mean C_D|, and
-    }                               // so is its change still to come,
-                                    // estimated from the means of the last
-                                    // three windows (a geometric series)
-
-    stopAtRest                      // (optional, free particles) write and
-    {                               // end once every free particle's |u|
-        speed           1e-3;       // [m/s] and |omega| R have stayed below
-        window          0.05;       // speed for window [s] (see stopAtRest)
-    }
 
     materials
     {
@@ -161,7 +146,6 @@ SourceFiles
     immersedBoundary.C          (mapping, inner momenta, the step)
     immersedBoundaryCoupling.C  (DEM sub-steps, particle update, step limit)
     immersedBoundaryIO.C        (dictionary, restart state, outputs)
-    immersedBoundarySteadyStop.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -174,13 +158,13 @@ SourceFiles
 #include "IOdictionary.H"
 #include "OFstream.H"
 #include "PtrList.H"
+#include "regIOobject.H"
 
 #include "particleCellMap.H"
 #include "particleCoverage.H"
 #include "ibmForcing.H"
 #include "particleInput.H"
 #include "bedMonitor.H"
-#include "stopAtRest.H"
 #include "clockTime.H"
 #include "superDEM/DemSolver.H"
 #include "superDEM/VtkWriter.H"
@@ -195,6 +179,8 @@ namespace Foam
 \*---------------------------------------------------------------------------*/
 
 class immersedBoundary
+:
+    public regIOobject
 {
     // Private data
 
@@ -291,12 +277,6 @@ class immersedBoundary
         //- True when any particle is free (DEM called)
         bool anyFree_;
 
-        //- Particles with a time-series file (particleSeries)
-        labelList seriesParticles_;
-
-        //- Time-series files (master only), one per seriesParticles_
-        PtrList<OFstream> outputs_;
-
         //- Bed-level series and invariant checks (free particles only)
         autoPtr<bedMonitor> bed_;
 
@@ -306,36 +286,27 @@ class immersedBoundary
         //- Wall-clock seconds of the coupling's parts since the last cost
         //  report: mapping, forcing, loads, DEM, output
         enum costPart { mapping, forcing, loads, dem, output, nCostParts };
-        FixedList<scalar, nCostParts> cost_;
+        mutable FixedList<scalar, nCostParts> cost_;
 
         //- Steps since the last cost report and its elapsed wall clock
         label costSteps_;
         scalar lastCostReport_;
 
         //- Wall clock at the end of the last update
-        clockTime clock_;
+        mutable clockTime clock_;
 
         //- Particle shapes for ParaView: VTK/particles_<time>.vtp and the
         //  series VTK/particles.vtp.series (master; vtkSegments 0: none)
         label vtkSegments_;
-        autoPtr<superDEM::VtkWriter> vtk_;
-        autoPtr<superDEM::VtkSeries> vtkSeries_;
+        mutable autoPtr<superDEM::VtkWriter> vtk_;
+        mutable autoPtr<superDEM::VtkSeries> vtkSeries_;
 
-        //- Steady-state stop (see estimateSteady): relative range of every
-        //  C_D over the last window (in convective times d/Uref) and its
-        //  estimated change still to come below the tolerance; off if 0
-        scalar steadyTolerance_;
-        scalar steadyWindow_;
+        //- Time index of the last written state (a run ended by a
+        //  runTimeControl writes its last step twice)
+        mutable label writtenTimeIndex_;
 
-        //- Recent times and drag coefficients for the steady-state stop
-        DynamicList<scalar> historyTime_;
-        List<DynamicList<scalar>> historyCd_;
-
-        //- The iteration jumped since the last sample (restartSteadyState)
-        bool jumped_;
-
-        //- Ends the run once the free particles are at rest (optional)
-        autoPtr<stopAtRest> stopAtRest_;
+        //- Jumps of the iteration so far (noteIterationJump)
+        label iterationJumps_;
 
 
     // Private Member Functions
@@ -384,34 +355,10 @@ class immersedBoundary
         //  below the cut-off
         void readLubrication();
 
-        //- Read the optional steadyState dictionary
-        void readSteadyState();
-
-        //- Record this step's drag coefficients for the steady stop; true
-        //  once they are steady (see steadyState)
-        bool updateSteadyStop();
-
-        //- Relative range of cd over the last window before t and its
-        //  relative change still to come, estimated from the means over the
-        //  last three windows
-        struct steadyEstimate
-        {
-            scalar range;
-            scalar remaining;
-        };
-        static steadyEstimate estimateSteady
-        (
-            const scalarList& time,
-            const scalarList& cd,
-            const scalar t,
-            const scalar window
-        );
-
-        //- Read particleSeries: the particles with a time-series file
-        void readSeries();
-
-        //- Open the time-series files
-        void openOutputs();
+        //- The stops of runTimeControl (steadyDrag, particlesAtRest) are
+        //  not entries of particleProperties: FatalIOError naming their
+        //  place if one is there
+        void checkMovedEntries() const;
 
         //- Size the per-particle lists for the particles read
         void sizeParticleLists();
@@ -424,23 +371,16 @@ class immersedBoundary
         void reportScene() const;
 
         //- Add the wall-clock time since the last call to cost_[part]
-        void addCost(const costPart part);
+        void addCost(const costPart part) const;
 
         //- Print the cost split of the last steps every 100 steps
         void reportCost();
 
         //- Write the particle shapes of this time (VTK frame)
-        void writeShapes();
+        void writeShapes() const;
 
-        //- Append one line per particle to the time series
-        void writeOutputs();
-
-        //- Volume-equivalent diameter of particle i
-        scalar equivalentDiameter(const label i) const;
-
-        //- rho_f Uref^2/2 times the projected area pi d^2/4 of particle i:
-        //  the force that makes a coefficient (eq. 2.18-2.20)
-        scalar forceScale(const label i) const;
+        //- Progress in the log: the first few particles' loads
+        void logLoads() const;
 
         //- Disallow copies
         immersedBoundary(const immersedBoundary&) = delete;
@@ -448,6 +388,22 @@ class immersedBoundary
 
 
 public:
+
+    //- Runtime type information
+    TypeName("immersedBoundary");
+
+
+    // Static Member Functions
+
+        //- The immersed boundary with particles registered in obr (for the
+        //  function objects and run-time conditions that use it); a
+        //  FatalIOError on dict if there is none
+        static const immersedBoundary& lookup
+        (
+            const objectRegistry& obr,
+            const dictionary& dict
+        );
+
 
     // Constructors
 
@@ -488,19 +444,65 @@ public:
         void addForcing(fvVectorMatrix& UEqn);
 
         //- End of a fluid step: loads on the particles, particle motion,
-        //  re-mapping, time series. True when the run should end here (the
-        //  steady-state stop or stopAtRest): the solver then calls
-        //  writeAndEnd()
-        bool update(const volVectorField& U);
+        //  re-mapping, time series
+        void update(const volVectorField& U);
 
-        //- At a write time: the restart state and the VTK frame of the
-        //  particles (after the solver's writeAndEnd, if any)
-        void write();
+        //- The iteration jumped (iterationExtrapolation): steadyDrag then
+        //  judges whether the samples before the jump still count
+        void noteIterationJump()
+        {
+            ++iterationJumps_;
+        }
 
-        //- The iteration jumped (iterationExtrapolation): if the next
-        //  sample shows a C_D moved by more than half the steady tolerance,
-        //  the steady-state stop forgets the samples before the jump
-        void restartSteadyState();
+        //- Jumps of the iteration so far
+        label iterationJumps() const
+        {
+            return iterationJumps_;
+        }
+
+        //- Number of particles
+        label nParticles() const
+        {
+            return names_.size();
+        }
+
+        //- True when any particle is free
+        bool anyFree() const
+        {
+            return anyFree_;
+        }
+
+        //- Reference speed of the coefficients [m/s]
+        scalar Uref() const
+        {
+            return Uref_;
+        }
+
+        //- Particle names, in particle order
+        const wordList& names() const
+        {
+            return names_;
+        }
+
+        //- Unit vectors of the drag and lift coefficients
+        const vector& dragDirection() const
+        {
+            return dragDir_;
+        }
+        const vector& liftDirection() const
+        {
+            return liftDir_;
+        }
+
+        //- Volume-equivalent diameter of particle i
+        scalar equivalentDiameter(const label i) const;
+
+        //- rho_f Uref^2/2 times the projected area pi d^2/4 of particle i:
+        //  the force that makes a coefficient (eq. 2.18-2.20)
+        scalar forceScale(const label i) const;
+
+        //- Drag coefficient of particle i in the last step
+        scalar dragCoefficient(const label i) const;
 
         //- The particles
         const superDEM::ParticleSystem& particles() const
@@ -518,6 +520,25 @@ public:
         const vector& hydroTorque(const label i) const
         {
             return hydroTorque_[i];
+        }
+
+
+    // Writing
+
+        //- At a write time: the restart state and the VTK frame of the
+        //  particles (once per time)
+        virtual bool writeObject
+        (
+            IOstream::streamFormat fmt,
+            IOstream::versionNumber ver,
+            IOstream::compressionType cmp,
+            const bool valid
+        ) const;
+
+        //- Not written as one stream (see writeObject)
+        virtual bool writeData(Ostream&) const
+        {
+            return true;
         }
 };
 

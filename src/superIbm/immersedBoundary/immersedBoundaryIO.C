@@ -124,7 +124,6 @@ void Foam::immersedBoundary::readParticles()
         )
     );
     names_ = input_->names();
-    readSeries();
     gravity_ = input_->gravity();
     dem_.setGravity(toEigen(gravity_));
     dem_.setFluidDensity(rhoFluid_);
@@ -295,114 +294,42 @@ void Foam::immersedBoundary::readLubrication()
 }
 
 
-void Foam::immersedBoundary::readSteadyState()
+void Foam::immersedBoundary::checkMovedEntries() const
 {
     const dictionary& dict = dict_();
-    if (!dict.found("steadyState"))
-    {
-        return;
-    }
-    const dictionary& sd = dict.subDict("steadyState");
-    particleInput::checkKeywords(sd, {"tolerance", "window"});
-    steadyTolerance_ = sd.get<scalar>("tolerance");
-    steadyWindow_ = sd.get<scalar>("window");
-    if (!(steadyTolerance_ > 0 && steadyTolerance_ < 1))
-    {
-        FatalIOErrorInFunction(sd)
-            << "steadyState: tolerance " << steadyTolerance_
-            << " outside (0, 1)" << exit(FatalIOError);
-    }
-    if (!(steadyWindow_ > 0))
-    {
-        FatalIOErrorInFunction(sd)
-            << "steadyState: window " << steadyWindow_
-            << " must be positive (convective times d/Uref)"
-            << exit(FatalIOError);
-    }
-    if (anyFree_)
-    {
-        FatalIOErrorInFunction(sd)
-            << "steadyState is for fixed or prescribed particles only"
-            << exit(FatalIOError);
-    }
-    historyCd_.setSize(names_.size());
-    Info<< "immersedBoundary: stop once every C_D varies by less than "
-        << steadyTolerance_ << " (relative) over " << steadyWindow_
-        << " convective times and its change still to come, estimated from"
-        << " the means of the last three such windows, is as small" << nl;
-}
-
-
-void Foam::immersedBoundary::readSeries()
-{
-    const dictionary& dict = dict_();
-    if (!dict.found("particleSeries"))
-    {
-        if (names_.size() <= 20)
-        {
-            seriesParticles_ = identity(names_.size());
-        }
-        else
-        {
-            Info<< "immersedBoundary: " << names_.size() << " particles, no"
-                << " per-particle time series (name them in particleSeries);"
-                << " every written time holds all in uniform/particleState"
-                << endl;
-        }
-        return;
-    }
-    const wordRes patterns(dict.get<wordRes>("particleSeries"));
-    for (const wordRe& pattern : patterns)
-    {
-        if (!pattern.isPattern() && !names_.found(pattern))
-        {
-            FatalIOErrorInFunction(dict)
-                << "particleSeries: no particle named " << pattern
-                << exit(FatalIOError);
-        }
-    }
-    seriesParticles_ = findStrings(patterns, names_);
-}
-
-
-void Foam::immersedBoundary::openOutputs()
-{
-    if (!Pstream::master() || seriesParticles_.empty())
-    {
-        return;
-    }
-    const Time& runTime = mesh_.time();
-    const fileName dir
+    const word stop
     (
-        runTime.globalPath()/"postProcessing"/"particles"/runTime.timeName()
+        "functions { stop { type runTimeControl; libs"
+        " (\"libutilityFunctionObjects.so\"); conditions { c { type "
     );
-    mkDir(dir);
-    outputs_.setSize(seriesParticles_.size());
-    forAll(seriesParticles_, j)
+    const char* moved[][2] =
     {
-        const label i = seriesParticles_[j];
-        outputs_.set(j, new OFstream(dir/(names_[i] + ".dat")));
-        OFstream& os = outputs_[j];
-        if (!os.good())
+        {"steadyState", "steadyDrag; tolerance; window; } } } }"},
+        {"stopAtRest", "particlesAtRest; speed; window; } } } }"},
+        {"particleSeries", ""}
+    };
+    for (const auto& entry : moved)
+    {
+        if (!dict.found(entry[0]))
         {
-            FatalErrorInFunction
-                << "cannot open " << os.name() << " (" << j << " of "
-                << seriesParticles_.size() << " particle series open; the"
-                << " limit of open files, ulimit -n, may be too low: name"
-                << " fewer particles in particleSeries)" << exit(FatalError);
+            continue;
         }
-        os.precision(10);
-        os  << "# Particle " << names_[i] << ": hydrodynamic force [N] and"
-            << " torque [N m] about the centre; C_D, C_L, C_T with Uref "
-            << Uref_ << ", drag " << dragDir_ << ", lift " << liftDir_
-            << ", d = " << equivalentDiameter(i) << nl
-            << "# Time Fx Fy Fz Tx Ty Tz Cd Cl Ct x y z Ux Uy Uz wx wy wz"
-            << endl;
+        const string place
+        (
+            *entry[1]
+          ? "the stop is a condition of OpenFOAM's runTimeControl: "
+            + stop + entry[1]
+          : "the series are the function object particleLoads: functions"
+            " { particles { type particleLoads; particles (names); } }"
+        );
+        FatalIOErrorInFunction(dict)
+            << entry[0] << ": " << place.c_str() << " in system/controlDict"
+            << exit(FatalIOError);
     }
 }
 
 
-void Foam::immersedBoundary::writeShapes()
+void Foam::immersedBoundary::writeShapes() const
 {
     if (vtkSegments_ == 0 || !Pstream::master())
     {
@@ -426,45 +353,12 @@ void Foam::immersedBoundary::writeShapes()
 }
 
 
-void Foam::immersedBoundary::writeOutputs()
+void Foam::immersedBoundary::logLoads() const
 {
-    // Progress in the log: the first few particles' drag coefficient
     for (label i = 0; i < min(names_.size(), label(3)); ++i)
     {
         Info<< "immersedBoundary: " << names_[i] << " F = " << hydroForce_[i]
-            << " Cd = " << (hydroForce_[i] & dragDir_)/forceScale(i) << endl;
-    }
-
-    if (!Pstream::master())
-    {
-        return;
-    }
-    const superDEM::ParticleState& ps = dem_.system().particles();
-    const vector torqueAxis(dragDir_ ^ liftDir_);
-    forAll(seriesParticles_, j)
-    {
-        const label i = seriesParticles_[j];
-        const scalar qA = forceScale(i);
-        const scalar d = equivalentDiameter(i);
-        const vector& F = hydroForce_[i];
-        const vector& T = hydroTorque_[i];
-        OFstream& os = outputs_[j];
-        os  << mesh_.time().value()
-            << ' ' << F.x() << ' ' << F.y() << ' ' << F.z()
-            << ' ' << T.x() << ' ' << T.y() << ' ' << T.z()
-            << ' ' << (F & dragDir_)/qA
-            << ' ' << (F & liftDir_)/qA
-            << ' ' << (T & torqueAxis)/(qA*d/2);
-        for (const Eigen::Vector3d* v : {&ps.position[i], &ps.velocity[i], &ps.omega[i]})
-        {
-            os << ' ' << (*v)(0) << ' ' << (*v)(1) << ' ' << (*v)(2);
-        }
-        os << endl;
-        if (!os.good())
-        {
-            FatalErrorInFunction
-                << "cannot write " << os.name() << exit(FatalError);
-        }
+            << " Cd = " << dragCoefficient(i) << endl;
     }
 }
 

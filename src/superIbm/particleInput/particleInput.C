@@ -109,10 +109,9 @@ const Foam::wordList& Foam::particleInput::ibmKeywords()
     static const wordList keywords
     ({
         "rhoFluid", "coefficients", "volumeFraction", "maxFractionGap",
-        "forcing", "steadyState", "virtualMass", "virtualInertia",
-        "maxParticleCo",
-        "maxSubSteps", "vtkSegments", "particleSeries", "bedMonitor",
-        "impactSpeed", "stopAtRest", "lubrication"
+        "forcing", "virtualMass", "virtualInertia", "maxParticleCo",
+        "maxSubSteps", "vtkSegments", "bedMonitor",
+        "impactSpeed", "lubrication"
     });
     return keywords;
 }
