@@ -4,6 +4,7 @@ on a coarse mesh), a bad condition stops superIbmFoam with a FOAM FATAL IO
 ERROR naming it, and the references of the tutorial's summary."""
 
 import math
+import re
 
 import pytest
 
@@ -72,11 +73,32 @@ def test_bad_rest_condition_stops(tmp_path, entry, message):
 @pytest.mark.parametrize("entry, message", [
     ("stopAtRest { speed 1e-3; window 0.05; }", "stopAtRest: the stop is a condition"),
     ("steadyState { tolerance 1e-3; window 5; }", "steadyState: the stop is a condition"),
+    ("particleSeries (sphere);", "particleSeries: the series are the function object particleLoads"),
+    ("vtkSegments 8;", "vtkSegments: the VTK frames are the function object particleShapes"),
+    ("bedMonitor { writeInterval 2; }", "bedMonitor: writeInterval: the bed series are the"
+     " function object bedSeries"),
 ])
 def test_a_stop_in_particle_properties_names_its_new_place(tmp_path, entry, message):
     case = coarse_case(tmp_path / "moved")
     props = case / "constant/particleProperties"
     props.write_text(props.read_text().replace("\nmaterials", f"\n{entry}\n\nmaterials", 1))
+    fails(case, "superIbmFoam", "FOAM FATAL IO ERROR", message)
+
+
+@pytest.mark.parametrize("function, entry, message", [
+    ("shapes", "segments 2;", "shapes: segments 2 must be >= 4"),
+    ("shapes", "segmentz 8;", "Unknown entry 'segmentz'"),
+    ("particles", "particles (ball);", "particles: no particle named ball"),
+    ("bed", "writeInterwal 2;", "Unknown entry 'writeInterwal'"),
+])
+def test_bad_output_function_object_stops(tmp_path, function, entry, message):
+    case = coarse_case(tmp_path / "fo")
+    ctrl = case / "system/controlDict"
+    text = ctrl.read_text()
+    start = text.index("{", text.index(f"\n    {function}\n"))
+    key = entry.split()[0]
+    text = re.sub(rf"\n[ \t]*{key}[ \t]+[^;\n]*;", "", text)     # the tutorial's own value
+    ctrl.write_text(text[:start + 1] + " " + entry + text[start + 1:])
     fails(case, "superIbmFoam", "FOAM FATAL IO ERROR", message)
 
 

@@ -71,7 +71,7 @@ def make_case(dest, moving, re_, res, courant, forcing):
                               .replace("inletValue      uniform (0 0 0)",
                                        f"inletValue      uniform {far}"))
     set_entries(dest / "constant/transportProperties", [("nu", 1.0 / re_)])
-    cases.remove_functions(dest, "stop")
+    cases.remove_functions(dest, "stop", "shapes")
     set_entries(dest / "system/controlDict",
                 [("endTime", END), ("deltaT", courant / res), ("adjustTimeStep", "no"),
                  ("writeControl", "runTime"), ("writeInterval", END)])
@@ -85,7 +85,6 @@ FoamFile {{ version 2.0; format ascii; class dictionary; object particleProperti
 rhoFluid 1;
 {FORCINGS[forcing]}
 coefficients {{ Uref 1; dragDirection (-1 0 0); liftDirection (0 1 0); }}
-vtkSegments 0;
 materials {{ solid {{ density 1; }} }}
 particles {{ sphere {{ shape sphere; diameter 1; material solid; {motion} }} }}
 """)

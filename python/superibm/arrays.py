@@ -306,7 +306,6 @@ class ArrayCase:
 // cube side {self.length:.8g}, {self.cells}^3 cells; names p<i>_<k> are periodic images of p<i>
 
 rhoFluid        1;
-vtkSegments     0;
 {FORCING}
 
 coefficients {{ Uref 1; dragDirection (1 0 0); liftDirection (0 1 0); }}

@@ -3,7 +3,7 @@ velocity, Ergun and Wen-Yu references, bed height and orientation statistics.
 
 Inputs are a case's own outputs: postProcessing/distributorPressure and
 tapPressure (surfaceFieldValue area averages of the kinematic p),
-postProcessing/bed/<t>/bed.dat (bedMonitor) and the written
+postProcessing/bed/<t>/bed.dat (bedSeries) and the written
 <time>/uniform/particleState. numpy only."""
 
 import math
@@ -54,7 +54,7 @@ def pressure_drop(case, rho_fluid):
 
 
 def bed_series(case):
-    """bedMonitor columns by name."""
+    """bedSeries columns by name."""
     names = ("time particles mass zMean z95 zMax uzMean kineticEnergy maxOverlap "
              "particleContacts wallContacts hydroForceUp netWeight").split()
     data = _series(case, "bed", "bed.dat")

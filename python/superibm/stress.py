@@ -123,7 +123,8 @@ writeControl {'adjustableRunTime' if adjust else 'runTime'}; writeInterval {end_
 purgeWrite 0; writeFormat ascii; writePrecision 10; writeCompression off;
 timeFormat general; timePrecision 10; runTimeModifiable false;
 adjustTimeStep {'yes' if adjust else 'no'}; maxCo {max_co:g}; maxDeltaT {max_delta_t:.10g};
-functions {{ particles {{ type particleLoads; libs ("libsuperIbm.so"); }} }}
+functions {{ particles {{ type particleLoads; libs ("libsuperIbm.so"); }}
+             bed {{ type bedSeries; libs ("libsuperIbm.so"); }} }}
 """)
     (dest / "system/fvSchemes").write_text(HEADER % "fvSchemes" + """
 ddtSchemes { default Euler; }

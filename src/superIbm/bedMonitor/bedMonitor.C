@@ -12,20 +12,41 @@ License
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
 
-namespace
-{
 
-Foam::scalar totalMass(const superDEM::ParticleState& ps)
+
+// * * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
+
+Foam::vector Foam::bedMonitor::upwards(const superDEM::DemSolver& dem)
 {
-    Foam::scalar mass = 0;
+    const vector g(toFoam(dem.gravity()));
+    return mag(g) > VSMALL ? vector(-g/mag(g)) : vector(0, 0, 1);
+}
+
+
+Foam::scalarList Foam::bedMonitor::heights
+(
+    const superDEM::ParticleState& ps,
+    const vector& up
+)
+{
+    scalarList z(ps.size());
+    forAll(z, i)
+    {
+        z[i] = toFoam(ps.position[i]) & up;
+    }
+    return z;
+}
+
+
+Foam::scalar Foam::bedMonitor::totalMass(const superDEM::ParticleState& ps)
+{
+    scalar mass = 0;
     for (const double m : ps.mass)
     {
         mass += m;
     }
     return mass;
 }
-
-} // End anonymous namespace
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -41,20 +62,6 @@ void Foam::bedMonitor::fail(const label i, const string& what) const
 }
 
 
-Foam::scalarList Foam::bedMonitor::heights
-(
-    const superDEM::ParticleState& ps
-) const
-{
-    scalarList z(ps.size());
-    forAll(z, i)
-    {
-        z[i] = toFoam(ps.position[i]) & up_;
-    }
-    return z;
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::bedMonitor::bedMonitor
@@ -62,63 +69,29 @@ Foam::bedMonitor::bedMonitor
     const fvMesh& mesh,
     const dictionary& dict,
     const wordList& names,
-    const superDEM::DemSolver& dem,
-    const scalar rhoFluid
+    const superDEM::DemSolver& dem
 )
 :
     mesh_(mesh),
     names_(names),
-    rhoFluid_(rhoFluid),
-    up_(0, 0, 1),
-    g_(0),
     count_(dem.system().particles().size()),
-    mass_(0),
-    writeInterval_(dict.getOrDefault<label>("writeInterval", 1)),
-    maxOverlap_(dict.getOrDefault<scalar>("maxOverlap", 0.25)),
-    output_()
+    mass_(totalMass(dem.system().particles())),
+    maxOverlap_(dict.getOrDefault<scalar>("maxOverlap", 0.25))
 {
-    particleInput::checkKeywords(dict, {"writeInterval", "maxOverlap"});
-    if (writeInterval_ < 1)
+    if (dict.found("writeInterval"))
     {
         FatalIOErrorInFunction(dict)
-            << "bedMonitor: writeInterval " << writeInterval_
-            << " must be >= 1" << exit(FatalIOError);
+            << "bedMonitor: writeInterval: the bed series are the function"
+            << " object bedSeries: functions { bed { type bedSeries;"
+            << " writeInterval 1; } } in system/controlDict"
+            << exit(FatalIOError);
     }
+    particleInput::checkKeywords(dict, {"maxOverlap"});
     if (!(maxOverlap_ > 0 && maxOverlap_ <= 0.5))
     {
         FatalIOErrorInFunction(dict)
             << "bedMonitor: maxOverlap " << maxOverlap_ << " outside (0, 0.5]"
             << exit(FatalIOError);
-    }
-    const vector g(toFoam(dem.gravity()));
-    g_ = mag(g);
-    if (g_ > VSMALL)
-    {
-        up_ = -g/g_;
-    }
-    mass_ = totalMass(dem.system().particles());
-
-    if (Pstream::master())
-    {
-        const Time& runTime = mesh_.time();
-        const fileName dir
-        (
-            runTime.globalPath()/"postProcessing"/"bed"/runTime.timeName()
-        );
-        mkDir(dir);
-        output_.reset(new OFstream(dir/"bed.dat"));
-        if (!output_->good())
-        {
-            FatalErrorInFunction
-                << "cannot open " << output_->name() << exit(FatalError);
-        }
-        output_->precision(10);
-        output_()
-            << "# Bed of " << count_ << " particles, " << mass_ << " kg;"
-            << " heights along " << up_ << " [m], forces [N]" << nl
-            << "# Time particles mass zMean z95 zMax uzMean kineticEnergy"
-            << " maxOverlap particleContacts wallContacts hydroForceUp"
-            << " netWeight" << endl;
     }
 }
 
@@ -204,42 +177,6 @@ void Foam::bedMonitor::check
             << " youngsModulus"
             << exit(FatalError);
     }
-}
-
-
-void Foam::bedMonitor::write
-(
-    const superDEM::DemSolver& dem,
-    const UList<vector>& hydroForce
-)
-{
-    if (mesh_.time().timeIndex() % writeInterval_ != 0 || !Pstream::master())
-    {
-        return;
-    }
-    const superDEM::ParticleState& ps = dem.system().particles();
-    scalarList z(heights(ps));
-    const label n = z.size();
-    scalar zMean = 0, uzMean = 0, kinetic = 0, volume = 0, Fup = 0;
-    for (label i = 0; i < n; ++i)
-    {
-        zMean += z[i]/n;
-        uzMean += (toFoam(ps.velocity[i]) & up_)/n;
-        kinetic += 0.5*ps.mass[i]*ps.velocity[i].squaredNorm();
-        volume += dem.system().particleShape(i).volume();
-        Fup += hydroForce[i] & up_;
-    }
-    Foam::sort(z);
-    const scalar z95 = n ? z[min(n - 1, label(0.95*n))] : 0;
-    const scalar zMax = n ? z[n - 1] : 0;
-    const superDEM::SolverStatistics& stats = dem.statistics();
-
-    output_()
-        << mesh_.time().value() << ' ' << n << ' ' << mass_ << ' ' << zMean
-        << ' ' << z95 << ' ' << zMax << ' ' << uzMean << ' ' << kinetic
-        << ' ' << stats.maxRelativeOverlap << ' ' << label(stats.particleContacts)
-        << ' ' << label(stats.wallContacts) << ' ' << Fup
-        << ' ' << (mass_ - rhoFluid_*volume)*g_ << endl;
 }
 
 

@@ -8,7 +8,8 @@ Class
     Foam::bedMonitor
 
 Description
-    Bed-level time series and the invariants of a run with free particles.
+    The invariants of a run with free particles (the bed-level series are
+    the function object bedSeries).
 
     After every fluid step it checks that the particle count and the total
     particle mass are those of the start, that no position, velocity,
@@ -22,19 +23,11 @@ Description
     about 0.1 when a slug of beads lands on the distributor, and still stops
     a contact that is about to tunnel.
 
-    Every writeInterval steps it appends a line to
-    postProcessing/bed/<startTime>/bed.dat: time, particles, mass, mean,
-    95th-percentile and largest centre height (along -gravity, z without
-    gravity), mean vertical velocity, translational kinetic energy, the largest relative
-    overlap, particle and wall contacts, the summed hydrodynamic force
-    along -gravity and the bed's weight less buoyancy.
-
 Usage
     In constant/particleProperties (optional):
     \verbatim
     bedMonitor
     {
-        writeInterval   1;      // fluid steps between lines of bed.dat
         maxOverlap      0.25;   // stop above this relative overlap
     }
     \endverbatim
@@ -48,7 +41,6 @@ SourceFiles
 #define bedMonitor_H
 
 #include "fvMesh.H"
-#include "OFstream.H"
 #include "superDEM/DemSolver.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -70,27 +62,12 @@ class bedMonitor
         //- Particle names, in particle order
         const wordList& names_;
 
-        //- Fluid density for the buoyancy [kg/m3]
-        scalar rhoFluid_;
-
-        //- Upwards unit vector (-gravity, or z without gravity)
-        vector up_;
-
-        //- Gravity magnitude [m/s2]
-        scalar g_;
-
         //- Particle count and total mass at the start
         label count_;
         scalar mass_;
 
-        //- Fluid steps between lines of bed.dat
-        label writeInterval_;
-
         //- Largest allowed overlap / smallest half-length
         scalar maxOverlap_;
-
-        //- The time series (master only)
-        autoPtr<OFstream> output_;
 
 
     // Private Member Functions
@@ -98,11 +75,24 @@ class bedMonitor
         //- Stop with a message naming particle i
         void fail(const label i, const string& what) const;
 
-        //- Height of each particle centre along up_
-        scalarList heights(const superDEM::ParticleState& ps) const;
-
 
 public:
+
+    // Static Member Functions
+
+        //- Upwards unit vector: -gravity, or z without gravity
+        static vector upwards(const superDEM::DemSolver& dem);
+
+        //- Height of each particle centre along up
+        static scalarList heights
+        (
+            const superDEM::ParticleState& ps,
+            const vector& up
+        );
+
+        //- Total particle mass [kg]
+        static scalar totalMass(const superDEM::ParticleState& ps);
+
 
     // Constructors
 
@@ -112,8 +102,7 @@ public:
             const fvMesh& mesh,
             const dictionary& dict,
             const wordList& names,
-            const superDEM::DemSolver& dem,
-            const scalar rhoFluid
+            const superDEM::DemSolver& dem
         );
 
 
@@ -133,14 +122,6 @@ public:
             const superDEM::DemSolver& dem,
             const UList<vector>& hydroForce
         ) const;
-
-        //- Append the bed's line of this step (every writeInterval steps);
-        //  hydroForce: the hydrodynamic force on each particle [N]
-        void write
-        (
-            const superDEM::DemSolver& dem,
-            const UList<vector>& hydroForce
-        );
 };
 
 

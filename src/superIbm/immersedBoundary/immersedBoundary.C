@@ -257,7 +257,6 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     cost_(Zero),
     costSteps_(0),
     lastCostReport_(0),
-    vtkSegments_(16),
     writtenTimeIndex_(-1),
     iterationJumps_(0)
 {
@@ -306,12 +305,10 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
         (
             new bedMonitor
             (
-                mesh_, dict_().subOrEmptyDict("bedMonitor"), names_, dem_,
-                rhoFluid_
+                mesh_, dict_().subOrEmptyDict("bedMonitor"), names_, dem_
             )
         );
     }
-    writeShapes();
     writtenTimeIndex_ = mesh_.time().timeIndex();
     clock_.timeIncrement();
 }
@@ -397,10 +394,6 @@ void Foam::immersedBoundary::update(const volVectorField& U)
 
     // Loads of the step and the particle state at its end
     logLoads();
-    if (bed_.valid())
-    {
-        bed_->write(dem_, hydroForce_);
-    }
 
     addCost(costPart::output);
     reportCost();
@@ -424,7 +417,6 @@ bool Foam::immersedBoundary::writeObject
     // The fluid step before this call is not the particles' output
     clock_.timeIncrement();
     writeState();
-    writeShapes();
     addCost(costPart::output);
     return true;
 }

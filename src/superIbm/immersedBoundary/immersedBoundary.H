@@ -39,13 +39,11 @@ Description
     Output: the field ibmVolumeFraction (the covered
     fraction, at most 1) with the fields, the particle state of all
     particles in <time>/uniform/particleState (exact restarts; one file per
-    written time), the particle shapes VTK/particles_<time>.vtp (with their
-    velocity) in VTK/particles.vtp.series (both written by writeObject: the
-    class is a registered object of the mesh, written with the fields at
-    every write time, also when a runTimeControl ends the run, and found
-    by the run-time conditions steadyDrag and particlesAtRest through
-    lookup), and with free particles the bed
-    series postProcessing/bed/<startTime>/bed.dat of bedMonitor, which also
+    written time; written by writeObject: the class is a registered object
+    of the mesh, written with the fields at every write time, also when a
+    runTimeControl ends the run, and found through lookup by the function
+    objects particleLoads, particleShapes and bedSeries and the run-time conditions
+    steadyDrag and particlesAtRest), and with free particles bedMonitor
     stops the run if a particle is lost, leaves the mesh, turns NaN or
     overlaps too much. Time series of single particles' loads are the
     function object particleLoads. A fluid step that needs more than maxSubSteps DEM
@@ -84,7 +82,6 @@ Usage
         cutoff      1;              // sphere and a DEM wall below cutoff cells
         minimumGap  1e-3;           // (of the smallest cell), held at the value
     }                               // of minimumGap R* below it (Lubrication.H)
-    vtkSegments     16;             // VTK/particles_<t>.vtp resolution, 0: none
     bedMonitor      { writeInterval 1; maxOverlap 0.25; }  // (optional)
 
     coefficients                    // for C_D, C_L, C_T (optional)
@@ -167,7 +164,6 @@ SourceFiles
 #include "bedMonitor.H"
 #include "clockTime.H"
 #include "superDEM/DemSolver.H"
-#include "superDEM/VtkWriter.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -277,7 +273,7 @@ class immersedBoundary
         //- True when any particle is free (DEM called)
         bool anyFree_;
 
-        //- Bed-level series and invariant checks (free particles only)
+        //- Invariant checks (free particles only)
         autoPtr<bedMonitor> bed_;
 
         //- DEM sub-steps of the last fluid step
@@ -294,12 +290,6 @@ class immersedBoundary
 
         //- Wall clock at the end of the last update
         mutable clockTime clock_;
-
-        //- Particle shapes for ParaView: VTK/particles_<time>.vtp and the
-        //  series VTK/particles.vtp.series (master; vtkSegments 0: none)
-        label vtkSegments_;
-        mutable autoPtr<superDEM::VtkWriter> vtk_;
-        mutable autoPtr<superDEM::VtkSeries> vtkSeries_;
 
         //- Time index of the last written state (a run ended by a
         //  runTimeControl writes its last step twice)
@@ -375,9 +365,6 @@ class immersedBoundary
 
         //- Print the cost split of the last steps every 100 steps
         void reportCost();
-
-        //- Write the particle shapes of this time (VTK frame)
-        void writeShapes() const;
 
         //- Progress in the log: the first few particles' loads
         void logLoads() const;
@@ -472,6 +459,18 @@ public:
             return anyFree_;
         }
 
+        //- The DEM with the particles
+        const superDEM::DemSolver& demSolver() const
+        {
+            return dem_;
+        }
+
+        //- Fluid density [kg/m3]
+        scalar rhoFluid() const
+        {
+            return rhoFluid_;
+        }
+
         //- Reference speed of the coefficients [m/s]
         scalar Uref() const
         {
@@ -525,8 +524,8 @@ public:
 
     // Writing
 
-        //- At a write time: the restart state and the VTK frame of the
-        //  particles (once per time)
+        //- At a write time: the restart state of the particles (once per
+        //  time)
         virtual bool writeObject
         (
             IOstream::streamFormat fmt,

@@ -42,13 +42,6 @@ void Foam::immersedBoundary::readParticles()
             << "impactSpeed " << impactSpeed_ << " must be positive [m/s]"
             << exit(FatalIOError);
     }
-    vtkSegments_ = dict.getOrDefault<label>("vtkSegments", vtkSegments_);
-    if (vtkSegments_ != 0 && vtkSegments_ < 4)
-    {
-        FatalIOErrorInFunction(dict)
-            << "vtkSegments " << vtkSegments_ << ": 0 (no VTK) or >= 4"
-            << exit(FatalIOError);
-    }
     if (!(maxParticleCo_ > 0) || maxSubSteps_ < 1)
     {
         FatalIOErrorInFunction(dict)
@@ -306,7 +299,8 @@ void Foam::immersedBoundary::checkMovedEntries() const
     {
         {"steadyState", "steadyDrag; tolerance; window; } } } }"},
         {"stopAtRest", "particlesAtRest; speed; window; } } } }"},
-        {"particleSeries", ""}
+        {"particleSeries", ""},
+        {"vtkSegments", ""}
     };
     for (const auto& entry : moved)
     {
@@ -314,42 +308,22 @@ void Foam::immersedBoundary::checkMovedEntries() const
         {
             continue;
         }
+        const word key(entry[0]);
         const string place
         (
             *entry[1]
           ? "the stop is a condition of OpenFOAM's runTimeControl: "
             + stop + entry[1]
-          : "the series are the function object particleLoads: functions"
+          : key == "particleSeries"
+          ? "the series are the function object particleLoads: functions"
             " { particles { type particleLoads; particles (names); } }"
+          : "the VTK frames are the function object particleShapes:"
+            " functions { shapes { type particleShapes; segments 16; } }"
         );
         FatalIOErrorInFunction(dict)
             << entry[0] << ": " << place.c_str() << " in system/controlDict"
             << exit(FatalIOError);
     }
-}
-
-
-void Foam::immersedBoundary::writeShapes() const
-{
-    if (vtkSegments_ == 0 || !Pstream::master())
-    {
-        return;
-    }
-    const Time& runTime = mesh_.time();
-    const fileName dir(runTime.globalPath()/"VTK");
-    if (!vtk_.valid())
-    {
-        mkDir(dir);
-        vtk_.reset(new superDEM::VtkWriter(vtkSegments_));
-        // (first call at the start time: the frames from it on are
-        // written again, so a restart lists each time once)
-        vtkSeries_.reset(new superDEM::VtkSeries(dir/"particles.vtp.series"));
-        vtkSeries_->read(runTime.value());
-    }
-    const word file("particles_" + runTime.timeName() + ".vtp");
-    vtk_->write(dem_.system(), dir/file);
-    vtkSeries_->add(runTime.value(), file);
-    vtkSeries_->write();
 }
 
 

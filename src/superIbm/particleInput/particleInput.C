@@ -110,7 +110,7 @@ const Foam::wordList& Foam::particleInput::ibmKeywords()
     ({
         "rhoFluid", "coefficients", "volumeFraction", "maxFractionGap",
         "forcing", "virtualMass", "virtualInertia", "maxParticleCo",
-        "maxSubSteps", "vtkSegments", "bedMonitor",
+        "maxSubSteps", "bedMonitor",
         "impactSpeed", "lubrication"
     });
     return keywords;

@@ -10,6 +10,7 @@ License
 #include "bedMonitor.H"
 #include "eigenConversion.H"
 #include "particleInput.H"
+#include "functionObjectKeywords.H"
 #include "addToRunTimeSelectionTable.H"
 #include "Time.H"
 
@@ -36,21 +37,13 @@ Foam::functionObjects::bedSeries::bedSeries
 :
     fvMeshFunctionObject(name, runTime, dict),
     ibm_(immersedBoundary::lookup(mesh_, dict)),
-    up_(bedMonitor::upwards(ibm_.dem())),
-    g_(mag(toFoam(ibm_.dem().gravity()))),
+    up_(bedMonitor::upwards(ibm_.demSolver())),
+    g_(mag(toFoam(ibm_.demSolver().gravity()))),
     mass_(bedMonitor::totalMass(ibm_.particles().particles())),
     file_(),
     writtenTimeIndex_(runTime.timeIndex())
 {
-    particleInput::checkKeywords
-    (
-        dict,
-        {
-            "type", "libs", "region", "enabled", "log", "executeControl",
-            "executeInterval", "writeControl", "writeInterval",
-            "timeStart", "timeEnd"
-        }
-    );
+    particleInput::checkKeywords(dict, functionObjectKeywords({}));
     if (!ibm_.anyFree())
     {
         FatalIOErrorInFunction(dict)
@@ -98,7 +91,7 @@ bool Foam::functionObjects::bedSeries::write()
     }
     writtenTimeIndex_ = time_.timeIndex();
 
-    const superDEM::DemSolver& dem = ibm_.dem();
+    const superDEM::DemSolver& dem = ibm_.demSolver();
     const superDEM::ParticleState& ps = dem.system().particles();
     scalarList z(bedMonitor::heights(ps, up_));
     const label n = z.size();

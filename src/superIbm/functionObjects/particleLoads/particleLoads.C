@@ -8,6 +8,7 @@ License
 #include "particleLoads.H"
 #include "immersedBoundary.H"
 #include "particleInput.H"
+#include "functionObjectKeywords.H"
 #include "addToRunTimeSelectionTable.H"
 #include "Time.H"
 #include "wordRes.H"
@@ -112,15 +113,7 @@ Foam::functionObjects::particleLoads::particleLoads
     files_(),
     writtenTimeIndex_(runTime.timeIndex())
 {
-    particleInput::checkKeywords
-    (
-        dict,
-        {
-            "type", "libs", "region", "enabled", "log", "executeControl",
-            "executeInterval", "writeControl", "writeInterval",
-            "timeStart", "timeEnd", "particles"
-        }
-    );
+    particleInput::checkKeywords(dict, functionObjectKeywords({"particles"}));
     selected_ = select(dict);
     openFiles();
 }

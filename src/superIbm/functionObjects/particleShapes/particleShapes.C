@@ -8,6 +8,7 @@ License
 #include "particleShapes.H"
 #include "immersedBoundary.H"
 #include "particleInput.H"
+#include "functionObjectKeywords.H"
 #include "addToRunTimeSelectionTable.H"
 #include "Time.H"
 
@@ -55,15 +56,7 @@ Foam::functionObjects::particleShapes::particleShapes
     series_(),
     writtenTimeIndex_(-1)
 {
-    particleInput::checkKeywords
-    (
-        dict,
-        {
-            "type", "libs", "region", "enabled", "log", "executeControl",
-            "executeInterval", "writeControl", "writeInterval",
-            "timeStart", "timeEnd", "segments"
-        }
-    );
+    particleInput::checkKeywords(dict, functionObjectKeywords({"segments"}));
     const label segments = dict.getOrDefault<label>("segments", 16);
     if (segments < 4)
     {
