@@ -32,6 +32,7 @@ set(SUPERDEM_SOURCES
     src/BroadPhase.C
     src/NarrowPhase.C
     src/CylinderContact.C
+    src/CylinderPlaneContact.C
     src/ContactLaw.C
     src/Lubrication.C
     src/DragLaws.C

@@ -1,5 +1,6 @@
-// Internal to libsuperDEM (not installed): paths of CylinderContact.C that
-// the tests compare with the ones the library uses.
+// Internal to libsuperDEM (not installed): the parts of the cylinder paths
+// (CylinderContact.C, CylinderPlaneContact.C) that the other file or the
+// tests call.
 
 #ifndef superDEM_CylinderContactDetail_H
 #define superDEM_CylinderContactDetail_H
@@ -32,6 +33,20 @@ void circularSegments
     bool shallow,
     double area[8],
     double moment[8]
+);
+
+//- Centroid of the part of cylinder C beyond a plane (signed distance
+//  dist of the centre, unit normal nw into the domain); false if that part
+//  is empty. The section at axial coordinate t is a whole disc, a circular
+//  segment or empty; the lowest point of the section lies
+//  e(t) = r s - dist - (u.nw) t below the plane, s = |nw - (u.nw) u|
+//  (CylinderPlaneContact.C; the face-contact point of a pair uses it too)
+bool overlapCentroid
+(
+    const CylinderPose& C,
+    const Eigen::Vector3d& nw,
+    double dist,
+    Eigen::Vector3d& centroid
 );
 
 } // End namespace detail
