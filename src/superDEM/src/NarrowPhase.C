@@ -106,6 +106,62 @@ double projectedOverlap(const BodyPose& A, const BodyPose& B, const Eigen::Vecto
 }
 
 
+namespace
+{
+
+//- The Newton step (u, v) on the unit sphere at the normal n of bodyBody,
+//  n + u t1 + v t2: the Hessian of the depth by forward differences of the
+//  support points (step fdStep; its O(h) error only affects the
+//  convergence rate, not the converged normal), shifted where it is not
+//  convex (or not smooth)
+inline Eigen::Vector2d sphereNewtonStep
+(
+    const BodyPose& A,
+    const BodyPose& B,
+    const Eigen::Vector3d& n,
+    const Eigen::Vector3d& G,
+    const Eigen::Vector3d& t1,
+    const Eigen::Vector3d& t2,
+    const Eigen::Vector2d& grad,
+    double delta,
+    double size,
+    double centreDistance
+)
+{
+    const double fdStep = 1e-6;
+    // Hessian of delta(normalise(n + u t1 + v t2)) at u = v = 0
+    Eigen::Matrix2d H;
+    for (int j = 0; j < 2; ++j)
+    {
+        const Eigen::Vector3d tj = (j == 0) ? t1 : t2;
+        const Eigen::Vector3d dG = (supportDifference(A, B, (n + fdStep*tj).normalized()) - G)/fdStep;
+        H(0, j) = t1.dot(dG);
+        H(1, j) = t2.dot(dG);
+    }
+    H = 0.5*(H + H.transpose()).eval();
+    H -= delta*Eigen::Matrix2d::Identity();
+
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(H);
+    const double lMin = es.eigenvalues()(0);
+    const double floorH = 1e-3*size;
+    Eigen::Vector2d step;
+    if (lMin > floorH && std::isfinite(lMin))
+    {
+        step = -H.ldlt().solve(grad);
+    }
+    else
+    {
+        // Not convex here (or non-smooth): shifted Newton step
+        const double shift = std::max(0.0, -lMin) + floorH + centreDistance;
+        step = -(H + shift*Eigen::Matrix2d::Identity()).ldlt().solve(grad);
+    }
+    if (!step.allFinite()) step = -grad/size;
+    return step;
+}
+
+} // anonymous namespace
+
+
 ContactGeometry bodyBody
 (
     const BodyPose& A,
@@ -178,11 +234,8 @@ ContactGeometry bodyBody
         return g;
     }
 
-    // ---- damped Newton on the unit sphere. Support points at the current
-    // normal are kept from the last evaluation; the Hessian is a forward
-    // difference (its O(h) error only affects the convergence rate, not
-    // the converged normal)
-    const double fdStep = 1e-6;
+    // ---- damped Newton on the unit sphere (sphereNewtonStep). Support
+    // points at the current normal are kept from the last evaluation
     int it = 0;
     for (; it < s.maxIterations; ++it)
     {
@@ -193,33 +246,8 @@ ContactGeometry bodyBody
         const Eigen::Vector2d grad(t1.dot(G), t2.dot(G));
         if (grad.norm() <= gradTol) { g.converged = true; break; }
 
-        // Hessian of delta(normalise(n + u t1 + v t2)) at u = v = 0
-        Eigen::Matrix2d H;
-        for (int j = 0; j < 2; ++j)
-        {
-            const Eigen::Vector3d tj = (j == 0) ? t1 : t2;
-            const Eigen::Vector3d dG = (supportDifference(A, B, (n + fdStep*tj).normalized()) - G)/fdStep;
-            H(0, j) = t1.dot(dG);
-            H(1, j) = t2.dot(dG);
-        }
-        H = 0.5*(H + H.transpose()).eval();
-        H -= delta*Eigen::Matrix2d::Identity();
-
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(H);
-        const double lMin = es.eigenvalues()(0);
-        const double floorH = 1e-3*size;
-        Eigen::Vector2d step;
-        if (lMin > floorH && std::isfinite(lMin))
-        {
-            step = -H.ldlt().solve(grad);
-        }
-        else
-        {
-            // Not convex here (or non-smooth): shifted Newton step
-            const double shift = std::max(0.0, -lMin) + floorH + d.norm();
-            step = -(H + shift*Eigen::Matrix2d::Identity()).ldlt().solve(grad);
-        }
-        if (!step.allFinite()) step = -grad/size;
+        Eigen::Vector2d step =
+            sphereNewtonStep(A, B, n, G, t1, t2, grad, delta, size, d.norm());
         const double maxStep = 0.3;
         if (step.norm() > maxStep) step *= maxStep/step.norm();
 
