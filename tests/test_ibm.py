@@ -127,8 +127,8 @@ def zick_homsy_errors(results, label):
     return err
 
 
-WALL = "method wall;"
-SHARP = "method wall; sharpFlux yes;"
+SURFACE = "method surface;"
+SHARP = "method surface; sharpFlux yes;"
 
 
 @pytest.fixture(scope="module")
@@ -137,10 +137,10 @@ def stokes_results(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def wall_results(tmp_path_factory):
-    out = stokes_runs(tmp_path_factory, "wall", WALL)
+def surface_results(tmp_path_factory):
+    out = stokes_runs(tmp_path_factory, "surface", SURFACE)
     for case, _ in out.values():
-        assert "wall forcing" in (case / "log.superIbmFoam").read_text()
+        assert "surface forcing" in (case / "log.superIbmFoam").read_text()
     return out
 
 
@@ -157,11 +157,11 @@ def test_stokes_drag_converges_to_zick_homsy(stokes_results):
     assert abs(err[32]) < 0.02
 
 
-def test_wall_forcing_converges_to_zick_homsy_without_a_constant(wall_results):
-    """forcing { method wall; } has no calibrated rate: the cells next to
+def test_surface_forcing_converges_to_zick_homsy_without_a_constant(surface_results):
+    """forcing { method surface; } has no calibrated rate: the cells next to
     the inside ones make the viscous stencil exact for a linear wall
     profile.  Measured: -1.54 % at D/dx = 8, -0.05 % at 16."""
-    err = zick_homsy_errors(wall_results, "wall forcing")
+    err = zick_homsy_errors(surface_results, "surface forcing")
     assert abs(err[16]) < 0.02
     assert abs(err[32]) < 0.005
     assert abs(err[32]) < abs(err[16]) / 4      # second order or better
@@ -210,9 +210,10 @@ def test_sharp_flux_lets_no_flux_through_the_inside_cells(sharp_results, stokes_
 
 
 @pytest.mark.parametrize("entries, message", [
-    ("method sharp;", "expected fraction or wall"),
-    ("sharpFlux yes;", "sharpFlux needs method wall"),
-    ("method wall; scale matrix;", "method wall needs scale viscous"),
+    ("method sharp;", "expected fraction or surface"),
+    ("sharpFlux yes;", "sharpFlux needs method surface"),
+    ("method surface; scale matrix;", "method surface needs scale viscous"),
+    ("method wall;", "method 'wall' is now called surface"),
     ("scale time;", "expected viscous or matrix"),
     ("penaltyNumber -1;", "must be positive"),
     ("rate 3;", "Unknown entry 'rate'"),
@@ -287,10 +288,10 @@ def test_steady_drag_does_not_depend_on_time_step(tmp_path, stokes_results):
 
 
 @pytest.mark.parametrize("results, forcing", [
-    ("stokes_results", ""), ("wall_results", WALL), ("sharp_results", SHARP)],
-    ids=["fraction", "wall", "wallSharp"])
+    ("stokes_results", ""), ("surface_results", SURFACE), ("sharp_results", SHARP)],
+    ids=["fraction", "surface", "surfaceSharp"])
 def test_two_ranks_give_serial_forces(results, forcing, tmp_path, request):
-    """The sphere straddles the processor boundary; with the wall forcing
+    """The sphere straddles the processor boundary; with the surface forcing
     the inside neighbours across it count (their centres from the patch's
     delta) and, with sharpFlux, so do the walls of the inside cells."""
     _, k_serial = request.getfixturevalue(results)[16]
@@ -302,7 +303,7 @@ def test_two_ranks_give_serial_forces(results, forcing, tmp_path, request):
     assert stokes_drag_factor(case) == pytest.approx(k_serial, rel=1e-6)
 
 
-@pytest.mark.parametrize("forcing", ["", SHARP], ids=["fraction", "wallSharp"])
+@pytest.mark.parametrize("forcing", ["", SHARP], ids=["fraction", "surfaceSharp"])
 def test_restart_continues_exactly(tmp_path, forcing):
     """A prescribed moving sphere (eps, and the wall cells, recomputed each
     step): stop at 0.25, restart, and compare with the uninterrupted run."""
@@ -334,7 +335,7 @@ def test_restart_continues_exactly(tmp_path, forcing):
     assert np.abs(ua - ub).max() <= 1e-8 * np.abs(ua).max()
 
 
-@pytest.mark.parametrize("forcing", ["", SHARP], ids=["fraction", "wallSharp"])
+@pytest.mark.parametrize("forcing", ["", SHARP], ids=["fraction", "surfaceSharp"])
 def test_momentum_balance_from_written_fields(tmp_path, forcing):
     """The force the fluid receives (sum of rho f V over the written ibmForce
     field) is minus the force reported on the particle."""

@@ -72,8 +72,8 @@ def fraction(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def wall(tmp_path_factory):
-    return parts_run(tmp_path_factory.mktemp("wall"), "method wall;")
+def surface(tmp_path_factory):
+    return parts_run(tmp_path_factory.mktemp("surface"), "method surface;")
 
 
 def test_overlapping_spheres_cover_their_union_once(fraction):
@@ -91,7 +91,7 @@ def test_overlapping_spheres_cover_their_union_once(fraction):
     assert out["coveredVolume"][2][0] == pytest.approx(sphere_volume(SMALL), rel=1e-2)
 
 
-@pytest.mark.parametrize("name", ["fraction", "wall"])
+@pytest.mark.parametrize("name", ["fraction", "surface"])
 def test_inside_rate_is_the_fully_covered_viscous_rate(name, request):
     out, nu = request.getfixturevalue(name)
     for i in range(3):
@@ -99,12 +99,12 @@ def test_inside_rate_is_the_fully_covered_viscous_rate(name, request):
         assert out["rateCentre"][i][0] == pytest.approx(28 * nu / h**2 / GAP, rel=1e-9)
 
 
-def test_wall_forcing_forces_the_cells_outside_too(fraction, wall):
+def test_surface_forcing_forces_the_cells_outside_too(fraction, surface):
     for i in range(3):
-        assert wall[0]["forceCells"][i][0] > fraction[0]["forceCells"][i][0]
+        assert surface[0]["forceCells"][i][0] > fraction[0]["forceCells"][i][0]
 
 
-@pytest.mark.parametrize("name", ["fraction", "wall"])
+@pytest.mark.parametrize("name", ["fraction", "surface"])
 def test_loads_balance_the_forcing_and_vanish_when_the_fluid_follows(name, request):
     out, _ = request.getfixturevalue(name)
     fa, fb, fc = (out["stillForce"][i] for i in range(3))
@@ -119,7 +119,7 @@ def test_loads_balance_the_forcing_and_vanish_when_the_fluid_follows(name, reque
     assert out["restTorque"] < 1e-12 * abs(fa[0])
 
 
-@pytest.mark.parametrize("name", ["fraction", "wall"])
+@pytest.mark.parametrize("name", ["fraction", "surface"])
 def test_two_ranks_give_the_serial_coverage_and_loads(name, request, tmp_path):
     """The spheres straddle the processor boundary: the covered volumes,
     shared cells, forcing cells and loads are the serial ones (the sums

@@ -30,8 +30,8 @@ WIDTH = 0.0288
 FORCINGS = {
     "matrix": "{ method fraction; scale matrix; }",
     "viscous": "{ method fraction; scale viscous; }",
-    "wall": "{ method wall; }",
-    "wallSharp": "{ method wall; sharpFlux yes; }",
+    "surface": "{ method surface; }",
+    "surfaceSharp": "{ method surface; sharpFlux yes; }",
 }
 FRACTIONS = {
     "radial2": "{ maxDepth 2; refineBand 0.25; levelSet radial; remapTolerance 0.05; }",

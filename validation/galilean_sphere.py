@@ -10,7 +10,7 @@ outwards. The moving sphere runs from x = -2 d to 7 d in 9 d/U; the fixed
 one sits at x = 2.5 d. C_D is compared as a mean over two cell crossings.
 
 Usage: python validation/galilean_sphere.py [--Re 10] [--resolution 8]
-           [--courant 0.5] [--forcing fraction|wall]
+           [--courant 0.5] [--forcing fraction|surface]
 Cases run in validation/runs/galilean/<name>_{fixed,moving}; a case with
 its particle series is not run again. Prints the C_D of both at t = 1..9."""
 
@@ -26,7 +26,7 @@ from superibm.blockmesh import axis_grading  # noqa: E402
 from superibm.particles import particle_series  # noqa: E402
 
 RUNS = Path(__file__).resolve().parent / "runs" / "galilean"
-FORCINGS = {"fraction": "", "wall": "forcing { method wall; }"}
+FORCINGS = {"fraction": "", "surface": "forcing { method surface; }"}
 END = 9.0
 
 

@@ -16,7 +16,7 @@ isotropic random orientations or all axes along (x) or across (y) the
 flow.
 
 The solver knows nothing about periodic particles, so every particle
-whose bounding sphere (plus the wall forcing's two-cell margin) crosses a
+whose bounding sphere (plus the surface forcing's two-cell margin) crosses a
 face of the cube is also written as image copies shifted by +-L; the
 copies cover the cells of the part inside the cube and their loads add up
 to the particle's load.
@@ -168,7 +168,7 @@ def image_shifts(x, length, reach):
 # ---------------------------------------------------------------------------
 # The case
 
-FORCING = "forcing { method wall; sharpFlux yes; }"
+FORCING = "forcing { method surface; sharpFlux yes; }"
 
 
 class ArrayCase:

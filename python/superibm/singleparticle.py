@@ -147,7 +147,7 @@ CENTRAL_MAX_CELL_RE = 20.0
 CONVECTION = {"linear": "Gauss linear", "cubic": "Gauss cubic",
               "linearUpwind": "Gauss linearUpwind grad(U)"}
 # forcing entries of constant/particleProperties by name
-FORCINGS = {"fraction": "", "wall": "forcing { method wall; sharpFlux yes; }"}
+FORCINGS = {"fraction": "", "surface": "forcing { method surface; sharpFlux yes; }"}
 # pseudo time step of the SIMPLE-C iterations, in d/U: a window of W
 # convective times is 10 W iterations
 SIMPLE_STEP = 0.1
@@ -220,13 +220,13 @@ class Case:
         if extrapolation and algorithm != "simple":
             raise ValueError("extrapolation is for the SIMPLE path only")
         self.extrapolation = int(extrapolation)
-        # immersed-boundary forcing (immersedBoundary.H): "wall" = forcing {
-        # method wall; sharpFlux yes; } (time marching: Re 100, D/dx 8, 5/15/5
+        # immersed-boundary forcing (immersedBoundary.H): "surface" = forcing {
+        # method surface; sharpFlux yes; } (time marching: Re 100, D/dx 8, 5/15/5
         # d: C_D 1.1225 against the fraction method's 1.1661, CGW 1.087),
         # "fraction" = the paper's covered-fraction forcing, which the SIMPLE
         # path's cases were validated with
         if forcing is None:
-            forcing = "fraction" if algorithm == "simple" else "wall"
+            forcing = "fraction" if algorithm == "simple" else "surface"
         if forcing not in FORCINGS:
             raise ValueError(f"forcing is one of {', '.join(FORCINGS)}")
         self.forcing = forcing
@@ -414,7 +414,7 @@ relaxationFactors
         where the grid Reynolds number U dx/nu allows it (linearUpwind's
         diffusion added 2.7 % to the sphere's C_D at Re = 100, D/dx = 8),
         with the cubic correction when time marching (Re = 100, D/dx = 8,
-        wall forcing: C_D 1.1059 against linear's 1.1225)."""
+        surface forcing: C_D 1.1059 against linear's 1.1225)."""
         if self.convection != "auto":
             return self.convection
         if self.re / self.resolution > CENTRAL_MAX_CELL_RE:
@@ -514,7 +514,7 @@ def default_domain(re):
     for Re < 20, where the disturbance decays slowly (1/r in Stokes flow;
     at Re = 10, D/dx = 8, 5/15/5 raised C_D by 2.2 %: 4.378 against
     4.286); 5/15/5 above, measured to change C_D by less than the reported
-    error (Re = 100, wall forcing: 1.4 % against 1.74 %)."""
+    error (Re = 100, surface forcing: 1.4 % against 1.74 %)."""
     return (20.0, 40.0, 20.0) if re < 20 else (5.0, 15.0, 5.0)
 
 

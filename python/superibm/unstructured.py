@@ -37,7 +37,7 @@ EDGE_PER_DX = {"tet": 1.65, "polyDual": 0.888}
 FEATURE_ANGLE = 70
 # The flow settings of every unstructured case and of its hex twin: with
 # Gauss cubic convection at maxCo 2 (the hex cases' default) the sphere on
-# the tetrahedra diverged after about 15 d/U (wall forcing with and without
+# the tetrahedra diverged after about 15 d/U (surface forcing with and without
 # sharp flux, fraction forcing); Gauss linear at maxCo 1 runs on all three
 # meshes
 FLOW = dict(convection="linear", max_co=1.0)

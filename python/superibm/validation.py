@@ -182,6 +182,8 @@ def finished(name, case, runs=RUNS):
         # and linear convection (linearUpwind above CENTRAL_MAX_CELL_RE),
         # what "auto" still gives on the SIMPLE path
         stored.setdefault("forcing", "fraction")
+        if stored["forcing"] == "wall":       # the surface forcing's old name
+            stored["forcing"] = "surface"
         stored.setdefault("convection", "auto")
         # the first runs stopped from Python (`monitor`) on the range
         # criterion the solver's steadyDrag condition took over

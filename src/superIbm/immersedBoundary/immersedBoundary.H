@@ -15,7 +15,7 @@ Description
     The parts: particleCellMap finds a particle's covered cells and
     fractions, particleCoverage keeps them for every particle (and the
     shares of cells two bodies cover), ibmForcing (run-time selected by
-    forcing { method; }: fractionForcing, wallForcing) adds the implicit
+    forcing { method; }: fractionForcing, surfaceForcing) adds the implicit
     source that drives the fluid towards the rigid-body velocity U_p and
     computes the loads. This class couples them to libsuperDEM: the force
     and torque on particle p (eq. 2.1, 2.6) are
@@ -103,8 +103,8 @@ Usage
     }
     forcing                         // (optional)
     {
-        method          fraction;   // fraction | wall (ibmForcing)
-        sharpFlux       no;         // method wall: inside cells' faces are walls
+        method          fraction;   // fraction | surface (ibmForcing)
+        sharpFlux       no;         // method surface: inside cells' faces are walls
         scale           viscous;    // viscous | matrix (fraction: the rate)
         penaltyNumber   28;         // beta of the viscous rate
     }
@@ -408,7 +408,7 @@ public:
         }
 
         //- True if the forcing constrains the pressure equation's fluxes
-        //  (forcing { method wall; sharpFlux yes; })
+        //  (forcing { method surface; sharpFlux yes; })
         bool constrainsFlux() const
         {
             return forcing_.valid() && forcing_->constrainsFlux();

@@ -170,8 +170,8 @@ public:
             DynamicList<scalar>& fractions
         ) const;
 
-        //- The cells at the surface of the shape, which wallForcing forces
-        //  (forcing { method wall; }): every cell whose centre lies inside
+        //- The cells at the surface of the shape, which surfaceForcing forces
+        //  (forcing { method surface; }): every cell whose centre lies inside
         //  (weight -1) and every cell whose centre lies outside next to one
         //  (face neighbour, also across processor boundaries) with the
         //  weight

@@ -51,7 +51,7 @@ Foam::fractionForcing::fractionForcing
     if (dict.getOrDefault<bool>("sharpFlux", false))
     {
         FatalIOErrorInFunction(dict)
-            << "forcing: sharpFlux needs method wall"
+            << "forcing: sharpFlux needs method surface"
             << exit(FatalIOError);
     }
     viscous_ = viscousScale(dict);

@@ -26,7 +26,7 @@ Description
                    (fractionForcing)
         wall       the cells at the surface, kappa from the distance to it;
                    sharpFlux makes the body a wall for the pressure
-                   equation as well (wallForcing)
+                   equation as well (surfaceForcing)
 
     Adding a forcing: derive from ibmForcing, implement mapCells (its
     cells of a particle just mapped) and coefficient, optionally prepare

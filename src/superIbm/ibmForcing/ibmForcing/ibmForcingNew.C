@@ -26,6 +26,15 @@ Foam::autoPtr<Foam::ibmForcing> Foam::ibmForcing::New
         fd, {"method", "scale", "penaltyNumber", "sharpFlux"}
     );
     const word method(fd.getOrDefault<word>("method", "fraction"));
+    if (method == "wall")
+    {
+        // The forcing of the cells at the body surface was called wall,
+        // the word the DEM and the mesh use for their walls
+        FatalIOErrorInFunction(fd)
+            << "forcing: method 'wall' is now called surface (the cells at"
+            << " the body surface): write method surface;"
+            << exit(FatalIOError);
+    }
 
     auto cstrIter = dictionaryConstructorTablePtr_->cfind(method);
     if (!cstrIter.found())

@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later (as OpenFOAM).
 
 Class
-    Foam::wallForcing
+    Foam::surfaceForcing
 
 Description
     A forcing without a calibrated constant (particleCellMap::surfaceCells):
@@ -28,19 +28,19 @@ Usage
     \verbatim
     forcing
     {
-        method          wall;
+        method          surface;
         sharpFlux       no;         // the inside cells' faces are walls
         penaltyNumber   28;         // beta of the inside cells' rate
     }
     \endverbatim
 
 SourceFiles
-    wallForcing.C
+    surfaceForcing.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef wallForcing_H
-#define wallForcing_H
+#ifndef surfaceForcing_H
+#define surfaceForcing_H
 
 #include "ibmForcing.H"
 
@@ -50,10 +50,10 @@ namespace Foam
 {
 
 /*---------------------------------------------------------------------------*\
-                         Class wallForcing Declaration
+                         Class surfaceForcing Declaration
 \*---------------------------------------------------------------------------*/
 
-class wallForcing
+class surfaceForcing
 :
     public ibmForcing
 {
@@ -91,12 +91,12 @@ protected:
 public:
 
     //- Runtime type information
-    TypeName("wall");
+    TypeName("surface");
 
 
     // Constructors
 
-        wallForcing
+        surfaceForcing
         (
             const dictionary& dict,
             const fvMesh& mesh,
@@ -108,7 +108,7 @@ public:
 
 
     //- Destructor
-    virtual ~wallForcing() = default;
+    virtual ~surfaceForcing() = default;
 
 
     // Member Functions

@@ -5,7 +5,7 @@ License
     GNU General Public License v3 or later (as OpenFOAM).
 \*---------------------------------------------------------------------------*/
 
-#include "wallForcing.H"
+#include "surfaceForcing.H"
 #include "addToRunTimeSelectionTable.H"
 #include "syncTools.H"
 
@@ -13,14 +13,14 @@ License
 
 namespace Foam
 {
-    defineTypeNameAndDebug(wallForcing, 0);
-    addToRunTimeSelectionTable(ibmForcing, wallForcing, dictionary);
+    defineTypeNameAndDebug(surfaceForcing, 0);
+    addToRunTimeSelectionTable(ibmForcing, surfaceForcing, dictionary);
 }
 
 
 // * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
 
-void Foam::wallForcing::mapCells
+void Foam::surfaceForcing::mapCells
 (
     const label i,
     const particleCellMap& cellMap,
@@ -81,7 +81,7 @@ void Foam::wallForcing::mapCells
     {
         WarningInFunction
             << "particle " << names_[i] << ": no cell centre lies inside,"
-            << " so the wall forcing does not see it; refine the mesh or use"
+            << " so the surface forcing does not see it; refine the mesh or use"
             << " forcing { method fraction; }" << endl;
     }
 }
@@ -89,7 +89,7 @@ void Foam::wallForcing::mapCells
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::wallForcing::wallForcing
+Foam::surfaceForcing::surfaceForcing
 (
     const dictionary& dict,
     const fvMesh& mesh,
@@ -110,17 +110,17 @@ Foam::wallForcing::wallForcing
     if (!viscous)
     {
         FatalIOErrorInFunction(dict)
-            << "forcing: method wall needs scale viscous"
+            << "forcing: method surface needs scale viscous"
             << exit(FatalIOError);
     }
-    Info<< "immersedBoundary: wall forcing (cells with centres inside"
+    Info<< "immersedBoundary: surface forcing (cells with centres inside"
         << " hold U_p, the next cells nu w, nu = " << nu_ << " m2/s)" << nl;
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::wallForcing::constrainFlux
+void Foam::surfaceForcing::constrainFlux
 (
     surfaceScalarField& phiHbyA,
     surfaceScalarField& rAUf,
