@@ -2,6 +2,7 @@
 (a tiny sphere case through run_case -> summary.csv)."""
 
 import csv
+import re
 import json
 import math
 
@@ -10,7 +11,7 @@ import pytest
 
 from superibm import references as ref
 from superibm import singleparticle as sp
-from superibm import steady, validation
+from superibm import cases, steady, validation
 
 
 def rotate(axis, deg, v):
@@ -62,6 +63,38 @@ def test_case_files(tmp_path):
     assert "steadyState;" in (low / "system/fvSchemes").read_text()
     assert "consistent          yes;" in (low / "system/fvSolution").read_text()
     assert "steadyDrag" not in (low / "system/controlDict").read_text()
+
+
+CUSTOM = "superquadric:0.05,0.035,0.07,0.6,0.8"
+
+
+def test_any_superquadric_is_a_case(tmp_path):
+    """A body the tables do not list, given by its half-lengths and
+    exponents: its dictionary, its volume-equivalent d (closed form) and a
+    few steps of the solver, whose covered volume matches that volume."""
+    a, b, c, e1, e2 = 0.05, 0.035, 0.07, 0.6, 0.8
+    exact = 2 * a * b * c * e1 * e2 * sp._beta(e1 / 2 + 1, e1) * sp._beta(e2 / 2, e2 / 2)
+    assert sp.volume(CUSTOM) == pytest.approx(exact, rel=1e-12)
+    case = sp.Case(shape=CUSTOM, re=30, angle=20, resolution=6, convective_times=2)
+    d = case.write(tmp_path / "custom")
+    props = (d / "constant/particleProperties").read_text()
+    assert "halfLengths     (0.05 0.035 0.07);" in props
+    assert "epsilon1        0.6;" in props and "epsilon2        0.8;" in props
+    assert "\n    body\n" in props
+    assert f"Uref            {30 * sp.NU / sp.equivalent_diameter(CUSTOM):.10g};" in props
+    cases.run(d, "blockMesh")
+    log = cases.run(d, "superIbmFoam").read_text()
+    covered = float(re.search(r"particles (\S+) m3 \((\S+) %\)", log)[2])
+    assert abs(covered) < 2.0      # per cent, D/dx 6
+    s = validation.particle_series(d, case.particle_name())
+    assert len(s["Cd"]) > 3 and np.all(np.isfinite(s["Cd"]))
+
+
+@pytest.mark.parametrize("shape", ["superquadric:0.05,0.035", "superquadric:0.05,0.03,0.07,0,1",
+                                   "superquadric:a,b,c,1,1", "disc"])
+def test_malformed_shapes_are_refused(shape):
+    with pytest.raises(ValueError):
+        sp.Case(shape=shape)
 
 
 def test_steady_window_spread():
@@ -129,7 +162,7 @@ def test_pipeline_smoke(tmp_path):
     """A tiny sphere (Re = 100, D/dx = 4, 17k cells, stops steady near
     60 d/U) through run_case and summarise: the CSV has the issue's columns
     and a row against Clift-Grace-Weber's 1.087 (oracles.md table); the
-    solver's steadyState stop fires where steady.is_steady first holds."""
+    solver's steadyDrag stop fires where steady.is_steady first holds."""
     c = sp.Case(shape="sphere", re=100, resolution=4, convective_times=100, max_co=2)
     name = validation.case_name("sphere", 100, None, 4)
     res = validation.run_all({name: c}, runs=tmp_path / "runs")

@@ -61,7 +61,7 @@ from . import cases
 from . import references as ref
 from .blockmesh import periodic_cube
 from .singleparticle import fv_schemes_body
-from .singleparticle import SHAPES, equivalent_diameter
+from .singleparticle import equivalent_diameter, shape_spec
 from .steady import estimate
 from . import random_bodies
 
@@ -178,11 +178,10 @@ class ArrayCase:
     def __init__(self, phi=0.3, re=10.0, n=50, resolution=8.0, seed=1, gap=0.125,
                  shape="sphere", algorithm=None, max_co=2.0, window=5.0,
                  tolerance=1e-3, convective_times=None, orientation="random"):
-        if shape not in SHAPES:
-            raise ValueError(f"unknown shape {shape}; known: {', '.join(SHAPES)}")
+        shape_spec(shape)   # a ValueError for an unknown or malformed shape
         if orientation not in ORIENTATIONS:
             raise ValueError(f"orientation is one of {', '.join(ORIENTATIONS)}")
-        if orientation != "random" and SHAPES[shape][0] == "sphere":
+        if orientation != "random" and shape_spec(shape)[0] == "sphere":
             raise ValueError("a sphere has no orientation to impose")
         self.orientation = orientation
         self._placed = None
@@ -211,11 +210,11 @@ class ArrayCase:
 
     @property
     def is_sphere(self):
-        return SHAPES[self.shape][0] == "sphere"
+        return shape_spec(self.shape)[0] == "sphere"
 
     def half_lengths(self):
         """Half-lengths (a, b, c) of a superquadric scaled to d_v = 1."""
-        return np.array(SHAPES[self.shape][1], dtype=float) * self.scale()
+        return np.array(shape_spec(self.shape)[1], dtype=float) * self.scale()
 
     # derived quantities (d = 1, U_s = 1, rho = 1)
     @property
@@ -243,8 +242,8 @@ class ArrayCase:
         if self.is_sphere:
             return 0.5
         a, b, c = self.half_lengths()
-        return superquadric_bounding_radius(a, b, c, SHAPES[self.shape][2],
-                                            SHAPES[self.shape][3])
+        return superquadric_bounding_radius(a, b, c, shape_spec(self.shape)[2],
+                                            shape_spec(self.shape)[3])
 
     def realisation(self):
         """(positions (n, 3), quaternions (n, 4) or None for spheres), made
@@ -257,7 +256,7 @@ class ArrayCase:
         if self.is_sphere:
             sigma = 1.0 + self.gap
             return random_packing(self.n, self.length, sigma, self.seed), None
-        _, _, e1, e2 = SHAPES[self.shape]
+        _, _, e1, e2 = shape_spec(self.shape)
         body = random_bodies.Body(self.half_lengths(), e1, e2, grow=0.5 * self.gap)
         fixed = ORIENTATIONS[self.orientation]
         q = None if fixed is None else np.tile(fixed, (self.n, 1))
@@ -285,7 +284,7 @@ class ArrayCase:
 
     # file contents
     def geometry_entries(self):
-        kind, size, e1, e2 = SHAPES[self.shape]
+        kind, size, e1, e2 = shape_spec(self.shape)
         if kind == "sphere":
             return "shape sphere; diameter 1;"
         a, b, c = (s * self.scale() for s in size)

@@ -40,7 +40,7 @@ from pathlib import Path
 
 from . import cases
 from .foamio import read_table
-from .singleparticle import NU, RHO, SHAPES, Case
+from .singleparticle import NU, RHO, SHAPES, Case, shape_spec
 
 # Size field of level 1 in units of d: edge on the body, growth of the edge
 # per unit distance from it, largest edge
@@ -62,7 +62,7 @@ FEATURE_ANGLE = 1
 def body_geo(shape, angle):
     """gmsh (OpenCASCADE) commands making volume 2, the body at the origin
     turned to the angle of attack."""
-    kind, size, e1, e2 = SHAPES[shape]
+    kind, size, e1, e2 = shape_spec(shape)
     if kind == "sphere":
         return f"Sphere(2) = {{0, 0, 0, {size / 2:.10g}}};\n"
     a, b, c = size
@@ -90,7 +90,7 @@ def distance_expression(shape, angle):
     -- c/a times too small at the tips -- so the mesh is finer, not
     coarser, than asked for).  (gmsh's Distance field does not mesh the
     ellipsoid's B-spline surface.)"""
-    kind, size, e1, _ = SHAPES[shape]
+    kind, size, e1, _ = shape_spec(shape)
     if kind == "sphere":
         return f"Sqrt(x*x + y*y + z*z) - {size / 2:.10g}"
     a, _, c = size
@@ -404,7 +404,8 @@ def grid_study(levels, ratio=LEVEL_RATIO):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--shape", default="sphere", choices=list(SHAPES))
+    ap.add_argument("--shape", default="sphere",
+                    help=f"{', '.join(SHAPES)} or superquadric:a,b,c,eps1,eps2")
     ap.add_argument("--Re", type=float, default=100)
     ap.add_argument("--angle", type=float, default=0)
     ap.add_argument("--levels", type=int, nargs="+", default=[1, 2, 3])

@@ -27,7 +27,7 @@ import numpy as np
 
 from . import references as ref
 from .random_bodies import rotation_matrices
-from .singleparticle import SHAPES
+from .singleparticle import shape_spec
 
 HELD_OUT_PHI = 0.3
 
@@ -49,7 +49,7 @@ def body_sphericities(shape, angle):
     """(sphericity, crosswise, lengthwise) of a table-1/4 body at incidence
     `angle` [deg]: a spheroid for epsilon1 = 1, a circular cylinder for the
     flat-ended bodies."""
-    _, size, e1, _ = SHAPES[shape]
+    _, size, e1, _ = shape_spec(shape)
     kind = "cylinder" if e1 < 0.5 else "spheroid"
     return ref.sphericities(kind, size[0], size[2], float(angle))
 

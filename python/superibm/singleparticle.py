@@ -54,6 +54,27 @@ SHAPES = {
 }
 
 
+CUSTOM = "superquadric:"
+
+
+def shape_spec(shape):
+    """(kind, half-lengths or diameter, eps1, eps2) of a shape: a name of
+    SHAPES, or any superquadric as 'superquadric:a,b,c,eps1,eps2' (half-
+    lengths in m, c along the body axis that the angle of attack tilts)."""
+    if shape in SHAPES:
+        return SHAPES[shape]
+    if not shape.startswith(CUSTOM):
+        raise ValueError(f"unknown shape {shape}; known: {', '.join(SHAPES)} or "
+                         f"{CUSTOM}a,b,c,eps1,eps2")
+    try:
+        a, b, c, e1, e2 = (float(v) for v in shape[len(CUSTOM):].split(","))
+    except ValueError:
+        raise ValueError(f"{shape}: expected {CUSTOM}a,b,c,eps1,eps2 (five numbers)") from None
+    if not (min(a, b, c) > 0 and 0 < e1 <= 2 and 0 < e2 <= 2):
+        raise ValueError(f"{shape}: half-lengths > 0 and 0 < eps1, eps2 <= 2")
+    return ("superquadric", (a, b, c), e1, e2)
+
+
 def shape_name(base, ar=None):
     """'superellipsoid', 3 -> error; 'cylinder', 2 -> 'cylinder-AR2'."""
     if ar is None:
@@ -86,7 +107,7 @@ def _beta(x, y):
 
 
 def volume(shape):
-    kind, size, e1, e2 = SHAPES[shape]
+    kind, size, e1, e2 = shape_spec(shape)
     if kind == "sphere":
         return math.pi / 6 * size**3
     a, b, c = size
@@ -99,7 +120,7 @@ def equivalent_diameter(shape):
 
 
 def aspect_ratio(shape):
-    kind, size, _, _ = SHAPES[shape]
+    kind, size, _, _ = shape_spec(shape)
     return 1.0 if kind == "sphere" else size[2] / size[0]
 
 
@@ -184,8 +205,7 @@ class Case:
                  steady_tolerance=1e-3, steady_window=5.0, algorithm=None,
                  max_viscous_number=1.0, steady_stop=True, initial=None,
                  precursor=None, extrapolation=None, forcing=None, convection=None):
-        if shape not in SHAPES:
-            raise ValueError(f"unknown shape {shape}; known: {', '.join(SHAPES)}")
+        shape_spec(shape)   # a ValueError for an unknown or malformed shape
         self.shape, self.re, self.angle = shape, float(re), float(angle)
         self.resolution = float(resolution)
         self.upstream, self.downstream, self.side = float(upstream), float(downstream), float(side)
@@ -268,13 +288,13 @@ class Case:
     def core(self):
         """Half-width of the uniform core in units of d: the body's largest
         half-length plus a margin of two cells (at least 0.75 d)."""
-        kind, size, _, _ = SHAPES[self.shape]
+        kind, size, _, _ = shape_spec(self.shape)
         half = size / 2 if kind == "sphere" else max(size)
         return max(0.75, (half + 2 * self.dx) / self.d)
 
     # file contents
     def particle_dict(self):
-        kind, size, e1, e2 = SHAPES[self.shape]
+        kind, size, e1, e2 = shape_spec(self.shape)
         if kind == "sphere":
             geom = f"shape           sphere;\n        diameter        {size:g};"
         else:
@@ -314,7 +334,7 @@ materials
 
 particles
 {{
-    {self.shape.replace('-', '_')}
+    {self.particle_name()}
     {{
         {geom}
         material        solid;
@@ -428,7 +448,7 @@ relaxationFactors
             write_stokes_initial_fields(dest, self.d, self.u, NU)
 
     def particle_name(self):
-        return self.shape.replace("-", "_")
+        return "body" if self.shape.startswith(CUSTOM) else self.shape.replace("-", "_")
 
     def end_time(self):
         return self.convective_times * self.t_conv
@@ -530,22 +550,27 @@ def summary(case_dir):
     t = s["Time"]
     sel = t >= t[-1] - c.steady_window * c.t_conv
     cd, cl, ct = (float(s[k][sel].mean()) for k in ("Cd", "Cl", "Ct"))
-    kind, size, e1, _ = SHAPES[c.shape]
+    kind, size, e1, e2 = shape_spec(c.shape)
     if kind == "sphere":
         r, src = ref.clift_grace_weber(c.re), "Clift-Grace-Weber"
-    else:
+    elif size[0] == size[1] and e2 == 1 and (e1 == 1 or e1 <= 1e-3):
+        # spheroids and cylinders: sphericities in closed form
         sph = ref.sphericities("cylinder" if e1 < 0.5 else "spheroid", size[0], size[2],
                                c.angle)
         r, src = ref.holzer_sommerfeld(c.re, *sph), "Hoelzer-Sommerfeld"
+    else:
+        r, src = None, None
+    against = f" ({src} {r:.4f}, {100 * (cd / r - 1):+.1f} %)" if r else " (no reference)"
     return (f"{c.shape}, Re = {c.re:g}, angle {c.angle:g} deg, D/dx = {c.resolution:g}: "
-            f"C_D = {cd:.4f} ({src} {r:.4f}, {100 * (cd / r - 1):+.1f} %), "
+            f"C_D = {cd:.4f}{against}, "
             f"C_L = {cl:.4f}, C_T = {ct:.4f} (mean over t = {t[-1] / c.t_conv - c.steady_window:.1f}"
             f"-{t[-1] / c.t_conv:.1f} d/U)")
 
 
 def add_arguments(p):
     p.add_argument("--shape", default="sphere",
-                   help="sphere, superellipsoid, cylinder (with --AR 2 or 4: paper table 4)")
+                   help="sphere, superellipsoid, cylinder (with --AR 2 or 4: paper table 4), "
+                        "or any superquadric:a,b,c,eps1,eps2 (half-lengths [m], c the axis)")
     p.add_argument("--AR", type=float, default=None, help="aspect ratio 2 or 4 (table 4)")
     p.add_argument("--Re", type=float, default=100)
     p.add_argument("--angle", type=float, default=0, help="angle of attack [deg]")
