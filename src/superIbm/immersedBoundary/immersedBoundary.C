@@ -125,6 +125,12 @@ Foam::scalar Foam::immersedBoundary::equivalentDiameter(const label i) const
 }
 
 
+Foam::scalar Foam::immersedBoundary::maxDeltaT() const
+{
+    return active() ? coupling_->maxDeltaT(coverage_()) : GREAT;
+}
+
+
 Foam::scalar Foam::immersedBoundary::dragCoefficient(const label i) const
 {
     return (hydroForce_[i] & dragDir_)/forceScale(i);
@@ -145,8 +151,6 @@ void Foam::immersedBoundary::sizeParticleLists()
     hydroTorque_.setSize(n, Zero);
     innerMomentum_.setSize(n, Zero);
     innerAngularMomentum_.setSize(n, Zero);
-    lastAcceleration_.setSize(n, Zero);
-    lastAngularAcceleration_.setSize(n, Zero);
     mappedPosition_.resize(n);
     mappedOrientation_.resize(n);
 }
@@ -204,10 +208,10 @@ void Foam::immersedBoundary::reportScene() const
     {
         // Time scales the DEM cannot step stop the run here, before the
         // first fluid solve (with adjustTimeStep maxDeltaT limits the step)
-        const scalar dtDem = demTimeStep();
-        if (!adjustableTimeStep())
+        const scalar dtDem = coupling_->demTimeStep();
+        if (!coupling_->adjustableTimeStep())
         {
-            subStepCount(mesh_.time().deltaTValue());
+            coupling_->subStepCount(mesh_.time().deltaTValue(), nullptr);
         }
         Info<< "    DEM step " << dtDem << " s" << nl;
     }
@@ -246,14 +250,9 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     restoredMapping_(false),
     maxFractionGap_(1e-6),
     innerMomentumValid_(false),
-    virtualMass_(2),
-    virtualInertia_(4),
-    maxParticleCo_(0.5),
-    maxSubSteps_(1000),
-    impactSpeed_(0.1),
+    coupling_(),
     anyMoving_(false),
     anyFree_(false),
-    demSubSteps_(0),
     cost_(Zero),
     costSteps_(0),
     lastCostReport_(0),
@@ -382,7 +381,10 @@ void Foam::immersedBoundary::update(const volVectorField& U)
 
     if (anyMoving_)
     {
-        moveParticles(deltaT);
+        coupling_->move
+        (
+            deltaT, hydroForce_, hydroTorque_, bed_.valid() ? &bed_() : nullptr
+        );
         if (bed_.valid())
         {
             bed_->check(dem_, hydroForce_);
@@ -452,7 +454,7 @@ void Foam::immersedBoundary::reportCost()
         << " %, mapping "
         << pct(cost_[mapping]) << " %, forcing " << pct(cost_[forcing])
         << " %, loads " << pct(cost_[loads]) << " %, DEM "
-        << pct(cost_[dem]) << " % (" << demSubSteps_ << " sub-steps),"
+        << pct(cost_[dem]) << " % (" << coupling_->subSteps() << " sub-steps),"
         << " output " << pct(cost_[output]) << " %" << endl;
     cost_ = Zero;
     costSteps_ = 0;

@@ -161,6 +161,7 @@ SourceFiles
 #include "particleCoverage.H"
 #include "ibmForcing.H"
 #include "particleInput.H"
+#include "particleCoupling.H"
 #include "bedMonitor.H"
 #include "clockTime.H"
 #include "superDEM/DemSolver.H"
@@ -241,31 +242,9 @@ class immersedBoundary
         List<vector> innerAngularMomentum_;
         bool innerMomentumValid_;
 
-        //- Virtual mass coefficient C_v: free particles are advanced with
-        //  (m + C_v rho_f V) du/dt = F + C_v rho_f V a_old (Schwarz, Kempe
-        //  and Froehlich 2015), which keeps light particles stable
-        scalar virtualMass_;
-
-        //- The same for rotation, (1 + C_i rho_f/rho_p) I dw/dt: a body
-        //  with a small inertia about one axis (a slender or pointed body
-        //  lying on a wall) spins up with the torque of the last step
-        //  unless C_i is about 4
-        scalar virtualInertia_;
-
-        //- Time-step limits for moving particles: the fastest surface point
-        //  moves at most maxParticleCo cells per step, and a step needs at
-        //  most maxSubSteps DEM sub-steps
-        scalar maxParticleCo_;
-        label maxSubSteps_;
-
-        //- Lowest speed the DEM sub-step resolves a contact at [m/s]
-        scalar impactSpeed_;
-
-        //- Acceleration and angular acceleration of the last fluid step by
-        //  the fluid load, gravity and buoyancy (free particles: contacts
-        //  left out; others: the change of their velocity)
-        List<vector> lastAcceleration_;
-        List<vector> lastAngularAcceleration_;
+        //- The particles' side of the coupling: sub-steps, virtual mass,
+        //  the step limit
+        autoPtr<particleCoupling> coupling_;
 
         //- True when any particle moves (eps recomputed every step)
         bool anyMoving_;
@@ -275,9 +254,6 @@ class immersedBoundary
 
         //- Invariant checks (free particles only)
         autoPtr<bedMonitor> bed_;
-
-        //- DEM sub-steps of the last fluid step
-        label demSubSteps_;
 
         //- Wall-clock seconds of the coupling's parts since the last cost
         //  report: mapping, forcing, loads, DEM, output
@@ -320,26 +296,6 @@ class immersedBoundary
 
         //- Sum of eps*u*V and of eps*(x-X)^u*V for particle i
         void innerMomenta(const volVectorField& U, List<vector>& P, List<vector>& L) const;
-
-        //- DEM time scales at the speed of the fastest particle (fastest;
-        //  -1 if none is faster than impactSpeed). FatalError if a speed
-        //  or the step is not finite (particleInput::timeScales)
-        superDEM::TimeStepReport demTimeScales(label& fastest) const;
-
-        //- DEM sub-step for the fastest particle (contact time scale)
-        scalar demTimeStep() const;
-
-        //- adjustTimeStep of controlDict (the solver reads it each step)
-        bool adjustableTimeStep() const;
-
-        //- DEM sub-steps of a fluid step deltaT. FatalError naming the
-        //  particle that sets the DEM step if they are more than
-        //  maxSubSteps (twice that with adjustTimeStep: Time may stretch
-        //  the step maxDeltaT limits to meet a write time)
-        label subStepCount(const scalar deltaT) const;
-
-        //- Advance the particles over the fluid step
-        void moveParticles(const scalar deltaT);
 
         //- The lubrication entry: the DEM's lubrication of sphere gaps
         //  below the cut-off

@@ -30,36 +30,6 @@ void Foam::immersedBoundary::readParticles()
             << "rhoFluid " << rhoFluid_ << " must be positive"
             << exit(FatalIOError);
     }
-    virtualMass_ = dict.getOrDefault<scalar>("virtualMass", virtualMass_);
-    virtualInertia_ =
-        dict.getOrDefault<scalar>("virtualInertia", virtualInertia_);
-    maxParticleCo_ = dict.getOrDefault<scalar>("maxParticleCo", maxParticleCo_);
-    maxSubSteps_ = dict.getOrDefault<label>("maxSubSteps", maxSubSteps_);
-    impactSpeed_ = dict.getOrDefault<scalar>("impactSpeed", impactSpeed_);
-    if (!(impactSpeed_ > 0))
-    {
-        FatalIOErrorInFunction(dict)
-            << "impactSpeed " << impactSpeed_ << " must be positive [m/s]"
-            << exit(FatalIOError);
-    }
-    if (!(maxParticleCo_ > 0) || maxSubSteps_ < 1)
-    {
-        FatalIOErrorInFunction(dict)
-            << "maxParticleCo " << maxParticleCo_ << " and maxSubSteps "
-            << maxSubSteps_ << " must be positive" << exit(FatalIOError);
-    }
-    if (!(virtualMass_ >= 0 && virtualMass_ <= 4))
-    {
-        FatalIOErrorInFunction(dict)
-            << "virtualMass " << virtualMass_ << " outside [0, 4]"
-            << exit(FatalIOError);
-    }
-    if (!(virtualInertia_ >= 0 && virtualInertia_ <= 10))
-    {
-        FatalIOErrorInFunction(dict)
-            << "virtualInertia " << virtualInertia_ << " outside [0, 10]"
-            << exit(FatalIOError);
-    }
     maxFractionGap_ = dict.getOrDefault<scalar>("maxFractionGap", 1e-6);
     if (!(maxFractionGap_ > 0 && maxFractionGap_ < 0.1))
     {
@@ -128,39 +98,10 @@ void Foam::immersedBoundary::readParticles()
         anyFree_ = anyFree_ || ps.mode[i] == superDEM::MotionMode::Free;
     }
 
-    // A free non-spherical particle lighter than 1.5 rho_f, advanced with
-    // the fluid load of the last step, starts to spin and rock without
-    // bound at virtualMass 2 (validation/stress.py: a spheroid of aspect
-    // ratio 4 at rho_p/rho_f 0.3, 1.01 and 1.1; at 1.5 it comes to rest);
-    // virtualMass 4 holds it, and virtualInertia 8 holds a standing
-    // cylinder at 1.1 on its end face, which rocks at 4
-    const scalar lightRatio = 1.5, lightMass = 4, lightInertia = 8;
-    forAll(names_, i)
-    {
-        const superDEM::Superquadric& s = dem_.system().particleShape(i);
-        if (ps.mode[i] != superDEM::MotionMode::Free || s.isSphere())
-        {
-            continue;
-        }
-        const scalar ratio = ps.mass[i]/(rhoFluid_*s.volume());
-        if
-        (
-            ratio < lightRatio
-         && (virtualMass_ < lightMass || virtualInertia_ < lightInertia)
-        )
-        {
-            FatalIOErrorInFunction(dict)
-                << "particle " << names_[i] << " is free, not a sphere and"
-                << " at rho_p/rho_f " << ratio << ", below " << lightRatio
-                << ": with virtualMass " << virtualMass_ << " and"
-                << " virtualInertia " << virtualInertia_ << " its motion,"
-                << " advanced with the fluid load of the last step, grows"
-                << " without bound. Set virtualMass " << lightMass
-                << " and virtualInertia " << lightInertia
-                << "; in constant/particleProperties (or make the particle"
-                << " heavier)" << exit(FatalIOError);
-        }
-    }
+    coupling_.reset
+    (
+        new particleCoupling(dict, mesh_, names_, dem_, input_(), rhoFluid_)
+    );
 }
 
 
@@ -203,11 +144,13 @@ void Foam::immersedBoundary::readState()
     innerMomentum_ = state->get<List<vector>>("innerMomentum");
     innerAngularMomentum_ = state->get<List<vector>>("innerAngularMomentum");
     const label n = names_.size();
-    lastAcceleration_ =
-        state->getOrDefault<List<vector>>("acceleration", List<vector>(n, Zero));
-    lastAngularAcceleration_ = state->getOrDefault<List<vector>>
+    coupling_->setAccelerations
     (
-        "angularAcceleration", List<vector>(n, Zero)
+        state->getOrDefault<List<vector>>("acceleration", List<vector>(n, Zero)),
+        state->getOrDefault<List<vector>>
+        (
+            "angularAcceleration", List<vector>(n, Zero)
+        )
     );
     innerMomentumValid_ = true;
 }
@@ -222,8 +165,8 @@ void Foam::immersedBoundary::writeState() const
     extra.add("innerAngularMomentum", innerAngularMomentum_);
     extra.add("hydroForce", hydroForce_);
     extra.add("hydroTorque", hydroTorque_);
-    extra.add("acceleration", lastAcceleration_);
-    extra.add("angularAcceleration", lastAngularAcceleration_);
+    extra.add("acceleration", coupling_->lastAcceleration());
+    extra.add("angularAcceleration", coupling_->lastAngularAcceleration());
     List<vector> X(names_.size());
     List<FixedList<scalar, 4>> q(names_.size());
     forAll(X, i)

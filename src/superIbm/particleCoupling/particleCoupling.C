@@ -4,22 +4,84 @@
 License
     GNU General Public License v3 or later (as OpenFOAM).
 \*---------------------------------------------------------------------------*/
-// immersedBoundary (immersedBoundary.H): the particles' side of the
-// coupling, i.e. the DEM time scales and sub-steps, the free-particle update
-// and the particles' limit on the fluid step
 
-#include "immersedBoundary.H"
-#include "syncTools.H"
+#include "particleCoupling.H"
 #include "eigenConversion.H"
-#include "fvc.H"
-#include "unitConversion.H"
 #include "Time.H"
-#include "wallPolyPatch.H"
-
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-superDEM::TimeStepReport Foam::immersedBoundary::demTimeScales
+void Foam::particleCoupling::read(const dictionary& dict)
+{
+    virtualMass_ = dict.getOrDefault<scalar>("virtualMass", virtualMass_);
+    virtualInertia_ =
+        dict.getOrDefault<scalar>("virtualInertia", virtualInertia_);
+    maxParticleCo_ = dict.getOrDefault<scalar>("maxParticleCo", maxParticleCo_);
+    maxSubSteps_ = dict.getOrDefault<label>("maxSubSteps", maxSubSteps_);
+    impactSpeed_ = dict.getOrDefault<scalar>("impactSpeed", impactSpeed_);
+    if (!(impactSpeed_ > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "impactSpeed " << impactSpeed_ << " must be positive [m/s]"
+            << exit(FatalIOError);
+    }
+    if (!(maxParticleCo_ > 0) || maxSubSteps_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "maxParticleCo " << maxParticleCo_ << " and maxSubSteps "
+            << maxSubSteps_ << " must be positive" << exit(FatalIOError);
+    }
+    if (!(virtualMass_ >= 0 && virtualMass_ <= 4))
+    {
+        FatalIOErrorInFunction(dict)
+            << "virtualMass " << virtualMass_ << " outside [0, 4]"
+            << exit(FatalIOError);
+    }
+    if (!(virtualInertia_ >= 0 && virtualInertia_ <= 10))
+    {
+        FatalIOErrorInFunction(dict)
+            << "virtualInertia " << virtualInertia_ << " outside [0, 10]"
+            << exit(FatalIOError);
+    }
+
+    const superDEM::ParticleState& ps = dem_.system().particles();
+    // A free non-spherical particle lighter than 1.5 rho_f, advanced with
+    // the fluid load of the last step, starts to spin and rock without
+    // bound at virtualMass 2 (validation/stress.py: a spheroid of aspect
+    // ratio 4 at rho_p/rho_f 0.3, 1.01 and 1.1; at 1.5 it comes to rest);
+    // virtualMass 4 holds it, and virtualInertia 8 holds a standing
+    // cylinder at 1.1 on its end face, which rocks at 4
+    const scalar lightRatio = 1.5, lightMass = 4, lightInertia = 8;
+    forAll(names_, i)
+    {
+        const superDEM::Superquadric& s = dem_.system().particleShape(i);
+        if (ps.mode[i] != superDEM::MotionMode::Free || s.isSphere())
+        {
+            continue;
+        }
+        const scalar ratio = ps.mass[i]/(rhoFluid_*s.volume());
+        if
+        (
+            ratio < lightRatio
+         && (virtualMass_ < lightMass || virtualInertia_ < lightInertia)
+        )
+        {
+            FatalIOErrorInFunction(dict)
+                << "particle " << names_[i] << " is free, not a sphere and"
+                << " at rho_p/rho_f " << ratio << ", below " << lightRatio
+                << ": with virtualMass " << virtualMass_ << " and"
+                << " virtualInertia " << virtualInertia_ << " its motion,"
+                << " advanced with the fluid load of the last step, grows"
+                << " without bound. Set virtualMass " << lightMass
+                << " and virtualInertia " << lightInertia
+                << "; in constant/particleProperties (or make the particle"
+                << " heavier)" << exit(FatalIOError);
+        }
+    }
+}
+
+
+superDEM::TimeStepReport Foam::particleCoupling::demTimeScales
 (
     label& fastest
 ) const
@@ -46,18 +108,58 @@ superDEM::TimeStepReport Foam::immersedBoundary::demTimeScales
             fastest = i;
         }
     }
-    return input_->timeScales(dem_, vMax);
+    return input_.timeScales(dem_, vMax);
 }
 
 
-Foam::scalar Foam::immersedBoundary::demTimeStep() const
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::particleCoupling::particleCoupling
+(
+    const dictionary& dict,
+    const fvMesh& mesh,
+    const wordList& names,
+    superDEM::DemSolver& dem,
+    const particleInput& input,
+    const scalar rhoFluid
+)
+:
+    mesh_(mesh),
+    names_(names),
+    dem_(dem),
+    input_(input),
+    rhoFluid_(rhoFluid),
+    virtualMass_(2),
+    virtualInertia_(4),
+    maxParticleCo_(0.5),
+    maxSubSteps_(1000),
+    impactSpeed_(0.1),
+    anyMoving_(false),
+    anyFree_(false),
+    lastAcceleration_(names.size(), Zero),
+    lastAngularAcceleration_(names.size(), Zero),
+    subSteps_(0)
+{
+    const superDEM::ParticleState& ps = dem_.system().particles();
+    forAll(names_, i)
+    {
+        anyMoving_ = anyMoving_ || ps.mode[i] != superDEM::MotionMode::Fixed;
+        anyFree_ = anyFree_ || ps.mode[i] == superDEM::MotionMode::Free;
+    }
+    read(dict);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::particleCoupling::demTimeStep() const
 {
     label fastest = -1;
     return demTimeScales(fastest).recommended;
 }
 
 
-bool Foam::immersedBoundary::adjustableTimeStep() const
+bool Foam::particleCoupling::adjustableTimeStep() const
 {
     return mesh_.time().controlDict().getOrDefault<Switch>
     (
@@ -66,7 +168,11 @@ bool Foam::immersedBoundary::adjustableTimeStep() const
 }
 
 
-Foam::label Foam::immersedBoundary::subStepCount(const scalar deltaT) const
+Foam::label Foam::particleCoupling::subStepCount
+(
+    const scalar deltaT,
+    const bedMonitor* bed
+) const
 {
     label fastest = -1;
     const superDEM::TimeStepReport r(demTimeScales(fastest));
@@ -85,7 +191,7 @@ Foam::label Foam::immersedBoundary::subStepCount(const scalar deltaT) const
         // threw particles apart faster than they met). The peak is that of
         // a dry head-on impact at the fastest speed (DemSolver::timeStep),
         // for every particle.
-        if (bed_.valid() && r.relativeOverlap > bed_->maxOverlap())
+        if (bed && r.relativeOverlap > bed->maxOverlap())
         {
             const scalar speed = fastest < 0 ? impactSpeed_
               : scalar(dem_.system().particles().velocity[fastest].norm());
@@ -96,7 +202,7 @@ Foam::label Foam::immersedBoundary::subStepCount(const scalar deltaT) const
                 << (fastest < 0 ? word::null : names_[fastest])
                 << ") would overlap by " << r.relativeOverlap << " of the"
                 << " smallest half-length, more than bedMonitor maxOverlap "
-                << bed_->maxOverlap() << ": the particles are too soft for that"
+                << bed->maxOverlap() << ": the particles are too soft for that"
                 << " speed. Raise the material's youngsModulus (the overlap"
                 << " scales as E^-0.4) or lower the speed"
                 << exit(FatalError);
@@ -122,15 +228,21 @@ Foam::label Foam::immersedBoundary::subStepCount(const scalar deltaT) const
 }
 
 
-void Foam::immersedBoundary::moveParticles(const scalar deltaT)
+void Foam::particleCoupling::move
+(
+    const scalar deltaT,
+    const UList<vector>& hydroForce,
+    const UList<vector>& hydroTorque,
+    const bedMonitor* bed
+)
 {
     const superDEM::ParticleState& ps = dem_.system().particles();
     const label n = names_.size();
     List<Eigen::Vector3d> u0(n), w0(n), aFluid(n), alphaFluid(n);
     forAll(names_, i)
     {
-        Eigen::Vector3d F(toEigen(hydroForce_[i]));
-        Eigen::Vector3d T(toEigen(hydroTorque_[i]));
+        Eigen::Vector3d F(toEigen(hydroForce[i]));
+        Eigen::Vector3d T(toEigen(hydroTorque[i]));
         if (ps.mode[i] == superDEM::MotionMode::Free)
         {
             const Eigen::Matrix3d I(dem_.system().worldInertia(i));
@@ -155,7 +267,7 @@ void Foam::immersedBoundary::moveParticles(const scalar deltaT)
         w0[i] = ps.omega[i];
     }
 
-    const label nSub = anyFree_ ? subStepCount(deltaT) : 1;
+    const label nSub = anyFree_ ? subStepCount(deltaT, bed) : 1;
     dem_.advance(deltaT/nSub, nSub);
 
     forAll(names_, i)
@@ -170,7 +282,7 @@ void Foam::immersedBoundary::moveParticles(const scalar deltaT)
             free ? alphaFluid[i] : Eigen::Vector3d((ps.omega[i] - w0[i])/deltaT)
         );
     }
-    demSubSteps_ = nSub;
+    subSteps_ = nSub;
 
     if (anyFree_ && (mesh_.time().timeIndex() % 100 == 1 || nSub > maxSubSteps_))
     {
@@ -180,11 +292,12 @@ void Foam::immersedBoundary::moveParticles(const scalar deltaT)
 }
 
 
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-Foam::scalar Foam::immersedBoundary::maxDeltaT() const
+Foam::scalar Foam::particleCoupling::maxDeltaT
+(
+    const particleCoverage& coverage
+) const
 {
-    if (!active() || !anyMoving_)
+    if (!anyMoving_)
     {
         return GREAT;
     }
@@ -201,7 +314,7 @@ Foam::scalar Foam::immersedBoundary::maxDeltaT() const
         }
         // Smallest cell the particle covers (this processor)
         scalar h = GREAT;
-        for (const label c : coverage_->cells(i))
+        for (const label c : coverage.cells(i))
         {
             h = min(h, Foam::cbrt(V[c]));
         }
@@ -241,6 +354,17 @@ Foam::scalar Foam::immersedBoundary::maxDeltaT() const
             << exit(FatalError);
     }
     return dt;
+}
+
+
+void Foam::particleCoupling::setAccelerations
+(
+    const List<vector>& acceleration,
+    const List<vector>& angularAcceleration
+)
+{
+    lastAcceleration_ = acceleration;
+    lastAngularAcceleration_ = angularAcceleration;
 }
 
 
