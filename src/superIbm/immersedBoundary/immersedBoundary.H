@@ -42,12 +42,13 @@ Description
     written time; written by writeObject: the class is a registered object
     of the mesh, written with the fields at every write time, also when a
     runTimeControl ends the run, and found through lookup by the function
-    objects particleLoads, particleShapes and bedSeries and the run-time conditions
-    steadyDrag and particlesAtRest), and with free particles bedMonitor
-    stops the run if a particle is lost, leaves the mesh, turns NaN or
-    overlaps too much. Time series of single particles' loads are the
-    function object particleLoads. A fluid step that needs more than maxSubSteps DEM
-    sub-steps (a runaway speed, a tiny or very stiff particle), or a DEM
+    objects particleLoads, particleShapes and bedSeries and the run-time
+    conditions steadyDrag and particlesAtRest), and with free particles
+    bedMonitor stops the run if a particle is lost, leaves the mesh, turns
+    NaN or overlaps too much. Time series of single particles' loads are
+    the function object particleLoads. The particles' side of the coupling
+    (virtual mass, DEM sub-steps, the step limit) is particleCoupling: a
+    fluid step that needs more than maxSubSteps DEM sub-steps (a runaway speed, a tiny or very stiff particle), or a DEM
     step that is not a positive number, stops the run naming the particle
     that sets the DEM step, before the step is taken; so does a speed at
     which a dry head-on Hertz impact would overlap by more than bedMonitor's
@@ -64,7 +65,8 @@ Usage
     \verbatim
     rhoFluid        1.2;            // [kg/m3] kinematic p -> forces, buoyancy
     gravity         (0 0 0);        // [m/s2] (optional)
-    virtualMass     2;              // C_v of the free-particle update (optional)
+    virtualMass     2;              // C_v of the free-particle update
+                                    // (optional; see particleCoupling)
     virtualInertia  4;              // C_i, the same for rotation (optional);
                                     // a free non-sphere lighter than 1.5 rho_f
                                     // needs virtualMass 4, virtualInertia 8
