@@ -48,9 +48,10 @@ Description
     NaN or overlaps too much. Time series of single particles' loads are
     the function object particleLoads. The particles' side of the coupling
     (virtual mass, DEM sub-steps, the step limit) is particleCoupling: a
-    fluid step that needs more than maxSubSteps DEM sub-steps (a runaway speed, a tiny or very stiff particle), or a DEM
-    step that is not a positive number, stops the run naming the particle
-    that sets the DEM step, before the step is taken; so does a speed at
+    fluid step that needs more than maxSubSteps DEM sub-steps (a runaway
+    speed, a tiny or very stiff particle), or a DEM step that is not a
+    positive number, stops the run naming the particle that sets the DEM
+    step, before the step is taken; so does a speed at
     which a dry head-on Hertz impact would overlap by more than bedMonitor's
     maxOverlap (the particles too soft for it: raise youngsModulus).
     Every 100 steps (and at every write) the log shows the wall-clock split
