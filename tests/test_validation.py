@@ -63,6 +63,10 @@ def test_case_files(tmp_path):
     assert "steadyState;" in (low / "system/fvSchemes").read_text()
     assert "consistent          yes;" in (low / "system/fvSolution").read_text()
     assert "steadyDrag" not in (low / "system/controlDict").read_text()
+    # written again over itself, with and without the stop
+    again = sp.Case(shape="sphere", re=0.1).write(tmp_path / "low")
+    assert (again / "system/controlDict").read_text().count("type            steadyDrag;") == 1
+    assert "particleLoads" in (again / "system/controlDict").read_text()
 
 
 CUSTOM = "superquadric:0.05,0.035,0.07,0.6,0.8"

@@ -490,7 +490,10 @@ relaxationFactors
         controlDict, with this case's tolerance and window, or none
         (steady_stop off)."""
         text = ctrl.read_text()
-        text = text[:text.index("\n    stop\n") + 1]
+        end = text.find("\n    stop\n")
+        if end < 0:     # written before without the stop: the functions' brace
+            end = text.rindex("}") - 1
+        text = text[:end + 1]
         if self.steady_stop:
             text += STEADY_STOP.format(tolerance=self.steady_tolerance,
                                        window=self.steady_window)
