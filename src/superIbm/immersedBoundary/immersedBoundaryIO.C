@@ -233,39 +233,35 @@ void Foam::immersedBoundary::readLubrication()
 void Foam::immersedBoundary::checkMovedEntries() const
 {
     const dictionary& dict = dict_();
-    const word stop
+    const string stop
     (
-        "functions { stop { type runTimeControl; libs"
+        "the stop is a condition of OpenFOAM's runTimeControl: functions"
+        " { stop { type runTimeControl; libs"
         " (\"libutilityFunctionObjects.so\"); conditions { c { type "
     );
-    const char* moved[][2] =
+    const std::pair<word, string> moved[] =
     {
-        {"steadyState", "steadyDrag; tolerance; window; } } } }"},
-        {"stopAtRest", "particlesAtRest; speed; window; } } } }"},
-        {"particleSeries", ""},
-        {"vtkSegments", ""}
+        {"steadyState", stop + "steadyDrag; tolerance; window; } } } }"},
+        {"stopAtRest", stop + "particlesAtRest; speed; window; } } } }"},
+        {
+            "particleSeries",
+            "the series are the function object particleLoads: functions"
+            " { particles { type particleLoads; particles (names); } }"
+        },
+        {
+            "vtkSegments",
+            "the VTK frames are the function object particleShapes:"
+            " functions { shapes { type particleShapes; segments 16; } }"
+        }
     };
     for (const auto& entry : moved)
     {
-        if (!dict.found(entry[0]))
+        if (dict.found(entry.first))
         {
-            continue;
+            FatalIOErrorInFunction(dict)
+                << entry.first << ": " << entry.second.c_str()
+                << " in system/controlDict" << exit(FatalIOError);
         }
-        const word key(entry[0]);
-        const string place
-        (
-            *entry[1]
-          ? "the stop is a condition of OpenFOAM's runTimeControl: "
-            + stop + entry[1]
-          : key == "particleSeries"
-          ? "the series are the function object particleLoads: functions"
-            " { particles { type particleLoads; particles (names); } }"
-          : "the VTK frames are the function object particleShapes:"
-            " functions { shapes { type particleShapes; segments 16; } }"
-        );
-        FatalIOErrorInFunction(dict)
-            << entry[0] << ": " << place.c_str() << " in system/controlDict"
-            << exit(FatalIOError);
     }
 }
 
