@@ -11,6 +11,7 @@ License
 #include "eigenConversion.H"
 #include "particleInput.H"
 #include "functionObjectKeywords.H"
+#include "functionObjectFile.H"
 #include "addToRunTimeSelectionTable.H"
 #include "Time.H"
 
@@ -38,7 +39,6 @@ Foam::functionObjects::bedSeries::bedSeries
     fvMeshFunctionObject(name, runTime, dict),
     ibm_(immersedBoundary::lookup(mesh_, dict)),
     up_(bedMonitor::upwards(ibm_.demSolver())),
-    g_(mag(toFoam(ibm_.demSolver().gravity()))),
     mass_(bedMonitor::totalMass(ibm_.particles().particles())),
     file_(),
     writtenTimeIndex_(runTime.timeIndex())
@@ -52,19 +52,7 @@ Foam::functionObjects::bedSeries::bedSeries
     }
     if (Pstream::master())
     {
-        const fileName dir
-        (
-            time_.globalPath()/functionObject::outputPrefix/name
-           /time_.timeName()
-        );
-        mkDir(dir);
-        file_.reset(new OFstream(dir/"bed.dat"));
-        if (!file_->good())
-        {
-            FatalErrorInFunction
-                << "cannot open " << file_->name() << exit(FatalError);
-        }
-        file_->precision(10);
+        file_ = openFunctionObjectFile(time_, name, "bed.dat");
         file_()
             << "# Bed of " << ibm_.nParticles() << " particles, " << mass_
             << " kg; heights along " << up_ << " [m], forces [N]" << nl
@@ -95,13 +83,13 @@ bool Foam::functionObjects::bedSeries::write()
     const superDEM::ParticleState& ps = dem.system().particles();
     scalarList z(bedMonitor::heights(ps, up_));
     const label n = z.size();
-    scalar zMean = 0, uzMean = 0, kinetic = 0, volume = 0, Fup = 0;
+    scalar zMean = 0, uzMean = 0, kinetic = 0, weight = 0, Fup = 0;
     for (label i = 0; i < n; ++i)
     {
         zMean += z[i]/n;
         uzMean += (toFoam(ps.velocity[i]) & up_)/n;
         kinetic += 0.5*ps.mass[i]*ps.velocity[i].squaredNorm();
-        volume += dem.system().particleShape(i).volume();
+        weight -= toFoam(dem.netWeight(i)) & up_;
         Fup += ibm_.hydroForce(i) & up_;
     }
     Foam::sort(z);
@@ -114,7 +102,7 @@ bool Foam::functionObjects::bedSeries::write()
         << ' ' << z95 << ' ' << zMax << ' ' << uzMean << ' ' << kinetic
         << ' ' << stats.maxRelativeOverlap << ' '
         << label(stats.particleContacts) << ' ' << label(stats.wallContacts)
-        << ' ' << Fup << ' ' << (mass_ - ibm_.rhoFluid()*volume)*g_ << endl;
+        << ' ' << Fup << ' ' << weight << endl;
     return true;
 }
 

@@ -73,9 +73,6 @@ class bedSeries
         //- Upwards unit vector (-gravity, or z without gravity)
         vector up_;
 
-        //- Gravity magnitude [m/s2]
-        scalar g_;
-
         //- Total particle mass at the start [kg]
         scalar mass_;
 

@@ -9,6 +9,7 @@ License
 #include "immersedBoundary.H"
 #include "particleInput.H"
 #include "functionObjectKeywords.H"
+#include "functionObjectFile.H"
 #include "addToRunTimeSelectionTable.H"
 #include "Time.H"
 #include "wordRes.H"
@@ -65,28 +66,23 @@ void Foam::functionObjects::particleLoads::openFiles()
     {
         return;
     }
-    const fileName dir
-    (
-        time_.globalPath()/functionObject::outputPrefix/name()
-       /time_.timeName()
-    );
-    mkDir(dir);
     files_.setSize(selected_.size());
     forAll(selected_, j)
     {
         const label i = selected_[j];
         const word& particle = ibm_.names()[i];
-        files_.set(j, new OFstream(dir/(particle + ".dat")));
+        files_.set
+        (
+            j,
+            openFunctionObjectFile
+            (
+                time_, name(), particle + ".dat",
+                " (" + Foam::name(j) + " of " + Foam::name(selected_.size())
+              + " particle files open; the limit of open files, ulimit -n,"
+                " may be too low: name fewer particles)"
+            )
+        );
         OFstream& os = files_[j];
-        if (!os.good())
-        {
-            FatalErrorInFunction
-                << "cannot open " << os.name() << " (" << j << " of "
-                << selected_.size() << " particle files open; the limit of"
-                << " open files, ulimit -n, may be too low: name fewer"
-                << " particles)" << exit(FatalError);
-        }
-        os.precision(10);
         os  << "# Particle " << particle << ": hydrodynamic force [N] and"
             << " torque [N m] about the centre; C_D, C_L, C_T with Uref "
             << ibm_.Uref() << ", drag " << ibm_.dragDirection() << ", lift "
