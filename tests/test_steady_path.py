@@ -86,3 +86,28 @@ def test_extrapolation_on_two_ranks_matches_serial(tmp_path, runs):
     serial = runs["jump"][1]
     assert len(par) == len(serial) == 200
     assert abs(par[-1] / serial[-1] - 1) < 1e-6
+
+
+def test_a_stopped_case_continued_200_iterations_stays_within_the_tolerance(tmp_path):
+    """The steadyDrag stop does not fire while C_D still drifts: the small
+    Re 0.1 case (SIMPLE-C with the extrapolation, the slowest path) stopped
+    by it and continued for 200 more iterations changes its C_D by less than
+    the stop's tolerance."""
+    c = sp.Case(shape="sphere", re=0.1, resolution=4, upstream=5, downstream=10, side=5,
+                convective_times=150)
+    c.write(tmp_path)
+    cases.run(tmp_path, "blockMesh")
+    c.initialise(tmp_path)
+    log = cases.run(tmp_path, "superIbmFoam")
+    assert "steadyDrag: steady at" in log.read_text()
+    first = particle_series(tmp_path, c.particle_name())
+    t_stop, cd_stop = first["Time"][-1], first["Cd"][-1]
+    assert t_stop < 0.9 * c.end_time()          # the stop ended it, not endTime
+    cases.remove_functions(tmp_path, "stop")
+    cases.set_entry(tmp_path / "system/controlDict", "startFrom", "latestTime")
+    cases.set_entry(tmp_path / "system/controlDict", "endTime",
+                    t_stop + 200 * sp.SIMPLE_STEP * c.t_conv)
+    cases.run(tmp_path, "superIbmFoam", log="log.superIbmFoam.continued")
+    cd = particle_series(tmp_path, c.particle_name())["Cd"]
+    assert len(cd) >= len(first["Cd"]) + 200
+    assert abs(cd[-1] / cd_stop - 1) < c.steady_tolerance

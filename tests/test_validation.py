@@ -3,8 +3,11 @@
 
 import csv
 import re
+import shutil
+import subprocess
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -246,6 +249,31 @@ def test_grid_sequencing_names_and_parameters():
         sp.Case(re=0.1, resolution=8, precursor=8)
 
 
+def test_tutorial_allrun_takes_the_validation_path(tmp_path):
+    """A single-particle tutorial's Allrun and validation/Allrun make and
+    run the same case: the same defaults, the precursor on the next coarser
+    grid (Re 0.1, D/dx 6 from 4), the solver's stop; the C_D series of the
+    two runs are identical to the last digit."""
+    tut = tmp_path / "tutorials"
+    tut.mkdir()
+    shutil.copytree(cases.TUTORIALS / "superellipsoid", tut / "superellipsoid")
+    shutil.copy(cases.TUTORIALS / "singleParticleAllrun", tut)
+    run = subprocess.run(["./Allrun", "-shape", "sphere", "-Re", "0.1", "-angle", "0",
+                          "-resolution", "6", "-convectiveTimes", "1"],
+                         cwd=tut / "superellipsoid", env=cases.foam_env(),
+                         capture_output=True, text=True, stdin=subprocess.DEVNULL)
+    assert run.returncode == 0, run.stdout + run.stderr
+    name, c = validation.make("sphere", 0.1, resolution=6, convective_times=1)
+    assert c.precursor == 4
+    validation.run_all({name: c}, runs=tmp_path / "runs")
+    series = "postProcessing/particles/0/sphere.dat"
+    for tutorial, valid in ((tut / "superellipsoid", tmp_path / "runs" / name),
+                            (tut / "superellipsoid/precursor-r4",
+                             tmp_path / "runs/sphere-Re0.1-r4")):
+        assert (tutorial / series).read_text() == (valid / series).read_text()
+    assert "interpolating U" in (tut / "superellipsoid/log.mapFields").read_text()
+
+
 def test_grid_sequencing_maps_the_coarse_field(tmp_path):
     """Re 0.1, D/dx 6 from D/dx 3, 10 iterations each: the fine run starts
     from the coarse field (mapFields), and its cost includes the coarse one."""
@@ -254,7 +282,13 @@ def test_grid_sequencing_maps_the_coarse_field(tmp_path):
     res = validation.run_all({"s-r6": c}, runs=tmp_path)
     pre = json.loads((tmp_path / "s-r3/result.json").read_text())
     assert res["s-r6"]["precursor"] == "s-r3" and pre["precursor"] is None
-    assert res["s-r6"]["core_seconds"] == pytest.approx(res["s-r6"]["wall_time"] + pre["wall_time"])
+    # core-seconds are CPU seconds (the solver's ExecutionTime), not wall-clock
+    cpu = [cases.cpu_seconds(tmp_path / n) for n in ("s-r6", "s-r3")]
+    assert res["s-r6"]["cpu_time"] == cpu[0] > 0
+    assert res["s-r6"]["core_seconds"] == pytest.approx(sum(cpu))
+    # a result stored before the CPU time was recorded gets it from its log
+    old = {k: v for k, v in res["s-r6"].items() if k != "cpu_time"}
+    assert validation.with_cpu_time(old, tmp_path)["core_seconds"] == pytest.approx(sum(cpu))
     assert "interpolating U" in (tmp_path / "s-r6/log.mapFields").read_text()
     # after a spike in the first iteration (the sharper body meets the
     # coarse field) the fine C_D continues the coarse one within the change

@@ -481,6 +481,11 @@ def _run_segment(d, log, attempts=3):
                 raise
 
 
+def _segment_cpu(d, k):
+    """CPU seconds of segment k (its retries included)."""
+    return cases.cpu_seconds(d, f"log.superIbmFoam.{k:02d}*")
+
+
 def written_times(d):
     """Written times of the case in d (the 0 directory included)."""
     out = []
@@ -513,7 +518,8 @@ def run_to_steady(d, case, log=print):
         start = time.time()
         _run_segment(d, f"log.superIbmFoam.{k:02d}")
         wall += time.time() - start
-        done.append({"end": end, "wall_time": time.time() - start})
+        done.append({"end": end, "wall_time": time.time() - start,
+                     "cpu_time": _segment_cpu(d, k)})
         (d / "segments.json").write_text(json.dumps(done) + "\n")
         t, f, _ = read_loads(d)
         est = estimate(t, f[:, :, 0].mean(axis=0), case.window)
@@ -525,7 +531,8 @@ def run_to_steady(d, case, log=print):
         if end >= case.convective_times - 1e-9:
             break
         end, k = end + case.window, k + 1
-    return {"wall_time": wall, "steps": int(len(t)), "end_time": float(t[-1]),
+    cpu = sum(s.get("cpu_time") or _segment_cpu(d, j) or 0.0 for j, s in enumerate(done))
+    return {"wall_time": wall, "cpu_time": cpu, "steps": int(len(t)), "end_time": float(t[-1]),
             "steady": steady, "to_come": None if est is None else est[1]}
 
 
@@ -576,7 +583,7 @@ def make_and_run(d, case, log=print):
     res = {"params": case.params(), "cells": cases.number_of_cells(d),
            "length": case.length, "D_dx": 1.0 / case.dx,
            "copies": len(case.copies()), **run, **analyse(d, case)}
-    res["core_seconds"] = res["wall_time"]     # serial
+    res["core_seconds"] = res["cpu_time"]      # serial
     return res
 
 

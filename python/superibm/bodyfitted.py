@@ -313,7 +313,7 @@ def write(case, level, dest):
 
 def make_mesh(dest):
     """gmsh -> gmshToFoam -> body a wall -> polyDualMesh; returns the
-    seconds it took."""
+    wall-clock seconds it took (every step is serial)."""
     dest = Path(dest)
     t0 = time.time()
     with open(dest / "log.gmsh", "w") as f:
@@ -355,6 +355,12 @@ def run_level(case, level, dest, log=print):
     if f.is_file():
         res = json.loads(f.read_text())
         if res.get("params") == p:
+            if "wall_time" not in res:
+                # stored before the CPU time was recorded: core_seconds held
+                # the wall-clock time; simpleFoam's log has the CPU time
+                res = {**res, "wall_time": res["core_seconds"],
+                       "core_seconds": cases.cpu_seconds(dest, "log.simpleFoam")
+                       or res["core_seconds"]}
             return res
     if dest.exists():
         shutil.rmtree(dest)
@@ -369,7 +375,8 @@ def run_level(case, level, dest, log=print):
     wall = time.time() - t0
     c = coefficients(dest)
     res = {"params": p, "cells": cells, **c, "converged": c["iterations"] < MAX_ITERATIONS,
-           "core_seconds": wall, "mesh_seconds": mesh_seconds, "d": case.d, "U": case.u}
+           "wall_time": wall, "core_seconds": cases.cpu_seconds(dest, "log.simpleFoam"),
+           "mesh_seconds": mesh_seconds, "d": case.d, "U": case.u}
     f.write_text(json.dumps(res, indent=1) + "\n")
     log(f"bodyfitted: {dest.parent.name}/{dest.name}: C_D = {c['Cd']:.5g}, C_L = {c['Cl']:.4g}, "
         f"C_T = {c['Ct']:.4g} after {c['iterations']} iterations, {wall:.0f} s")

@@ -1,6 +1,7 @@
 """Run OpenFOAM cases from Python (tests and validation)."""
 
 import os
+import re
 import shutil
 import subprocess
 from pathlib import Path
@@ -79,6 +80,20 @@ def remove_functions(case, *names):
         subprocess.run(["foamDictionary", str(Path(case) / "system/controlDict"), "-entry",
                         f"functions/{name}", "-remove"],
                        check=True, env=foam_env(), capture_output=True)
+
+
+def cpu_seconds(case, pattern="log.superIbmFoam*"):
+    """CPU seconds of the solver runs logged in case: the last
+    `ExecutionTime` of each log matching pattern, summed (each run counts
+    from its own start; a parallel run's log is its master's); None where
+    no log holds one."""
+    total, found = 0.0, False
+    for log in sorted(Path(case).glob(pattern)):
+        times = re.findall(r"^ExecutionTime = (\S+) s", log.read_text(errors="replace"),
+                           re.MULTILINE)
+        if times:
+            total, found = total + float(times[-1]), True
+    return total if found else None
 
 
 def number_of_cells(case):

@@ -32,6 +32,7 @@ import json
 import math
 import re
 import shutil
+import sys
 from pathlib import Path
 
 from .blockmesh import single_particle_box
@@ -178,6 +179,41 @@ SIMPLE_STEP = 0.1
 # far-field one of ~0.85: each jump removes the slowest (sphere, D/dx 4:
 # C_D 241.37 after 323 iterations; 1000+ without)
 SIMPLE_EXTRAPOLATION = 50
+# The steady path's defaults, which the tutorials and validation/Allrun
+# share (default_case): the Courant limit, the stop's tolerance and window
+# (convective times d/U), and endTime in d/U if the stop never fires
+MAX_CO = 2.0
+STEADY_TOLERANCE = 1e-3
+STEADY_WINDOW = 5.0
+CONVECTIVE_TIMES = {"transient": 60.0, "simple": 150.0}
+# grid sequencing on the SIMPLE path: the resolutions a case may start from
+PRECURSORS = (4, 8, 16)
+
+
+def default_precursor(algorithm, resolution):
+    """Grid sequencing for SIMPLE-C: the next coarser of PRECURSORS, or
+    None.  SIMPLE-C at low Re converges slowly on every scale beyond a few
+    cells (C_D decays with ~150-500 iterations per e-fold at D/dx = 8), so
+    a start from the converged coarse field saves most of the iterations."""
+    if algorithm != "simple":
+        return None
+    coarser = [r for r in PRECURSORS if r < resolution]
+    return max(coarser) if coarser else None
+
+
+def default_case(shape, re, angle=0.0, resolution=8.0, **kw):
+    """The Case of a body at Re with the defaults of the steady path (its
+    box by Re, stop, endTime and precursor); kw overrides any of them."""
+    up, down, side = default_domain(re)
+    algorithm = kw.get("algorithm") or ("simple" if re < SIMPLE_BELOW_RE else "transient")
+    params = dict(shape=shape, re=re, angle=angle, resolution=resolution,
+                  upstream=up, downstream=down, side=side, max_co=MAX_CO,
+                  convective_times=CONVECTIVE_TIMES[algorithm],
+                  steady_tolerance=STEADY_TOLERANCE, steady_window=STEADY_WINDOW,
+                  algorithm=algorithm,
+                  precursor=default_precursor(algorithm, resolution))
+    params.update(kw)
+    return Case(**params)
 
 
 class Case:
@@ -582,10 +618,13 @@ def add_arguments(p):
     p.add_argument("--downstream", type=float, default=None)
     p.add_argument("--side", type=float, default=None)
     p.add_argument("--growth", type=float, default=1.2, help="cell growth outside the core")
-    p.add_argument("--convective-times", type=float, default=30,
-                   help="endTime in units of d/U")
-    p.add_argument("--maxCo", type=float, default=2,
-                   help="Courant limit (2: the steady path; the forcing is implicit)")
+    p.add_argument("--convective-times", type=float, default=None,
+                   help="endTime in units of d/U (a cap: the steady stop ends the run); "
+                        "default by algorithm, " + ", ".join(
+                            f"{k} {v:g}" for k, v in CONVECTIVE_TIMES.items()))
+    p.add_argument("--maxCo", type=float, default=None,
+                   help=f"Courant limit (default {MAX_CO:g}: the steady path; the forcing"
+                        " is implicit)")
     p.add_argument("--algorithm", default=None, choices=("transient", "simple"),
                    help=f"default: simple below Re = {SIMPLE_BELOW_RE:g}, else transient")
     p.add_argument("--full", action="store_true",
@@ -598,18 +637,33 @@ def add_arguments(p):
 
 
 def case_from_args(a):
-    up, down, side = default_domain(a.Re)
+    """The Case of the command line: default_case, as validation/Allrun
+    makes it, with what the line sets."""
+    kw = {k: v for k, v in (("upstream", a.upstream), ("downstream", a.downstream),
+                            ("side", a.side), ("convective_times", a.convective_times),
+                            ("max_co", a.maxCo), ("algorithm", a.algorithm),
+                            ("forcing", a.forcing), ("convection", a.convection))
+          if v is not None}
     res = a.resolution
     if a.full:
-        up, down, side, res = 20.0, 40.0, 20.0, 30.0
-    return Case(shape=shape_name(a.shape, a.AR), re=a.Re, angle=a.angle,
-                resolution=res,
-                upstream=a.upstream if a.upstream is not None else up,
-                downstream=a.downstream if a.downstream is not None else down,
-                side=a.side if a.side is not None else side,
-                growth=a.growth, convective_times=a.convective_times,
-                max_co=a.maxCo, algorithm=a.algorithm,
-                forcing=a.forcing, convection=a.convection)
+        kw.update(upstream=20.0, downstream=40.0, side=20.0)
+        res = 30.0
+    return default_case(shape_name(a.shape, a.AR), a.Re, a.angle, res, growth=a.growth, **kw)
+
+
+def run_precursor(case_dir, log=sys.stderr):
+    """Run the precursor of the case in case_dir (written by this module)
+    into case_dir/precursor-r<its D/dx>, the way validation/Allrun runs it (its own
+    precursors first, mesh, initial field, solver to its stop); returns
+    that directory, or None if the case has none."""
+    from . import validation
+    case_dir = Path(case_dir)
+    c = Case(**json.loads((case_dir / "case.json").read_text()))
+    if not c.precursor:
+        return None
+    pname, pcase = validation.precursor_of(f"precursor-r{c.resolution:g}", c)
+    validation.run_case(pname, pcase, runs=case_dir, log=lambda m: print(m, file=log))
+    return case_dir / pname
 
 
 if __name__ == "__main__":
@@ -621,8 +675,16 @@ if __name__ == "__main__":
     parser.add_argument("--initialise", action="store_true",
                         help="after blockMesh: write the initial fields of the case in DIR"
                              " (Stokes flow for the SIMPLE path) and stop")
+    parser.add_argument("--precursor", action="store_true",
+                        help="after blockMesh and --initialise: run the coarser case whose"
+                             " field starts the case in DIR (the SIMPLE path's grid"
+                             " sequencing) and print its directory for mapFields")
     parser.add_argument("dir")
     args = parser.parse_args()
+    if args.precursor:
+        pre = run_precursor(args.dir)
+        print(pre or "")
+        raise SystemExit(0)
     if args.summary:
         print(summary(args.dir))
         raise SystemExit(0)

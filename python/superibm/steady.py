@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .cases import foam_env
+from .cases import cpu_seconds, foam_env
 from .foamio import read_table
 
 
@@ -99,8 +99,9 @@ def _series(case):
 
 def run_to_steady(case, t_conv, window, tolerance, app="superIbmFoam",
                   log="log.superIbmFoam"):
-    """Run `app` in case (serial, niced).  Returns a dict: wall time [s] and
-    whether every particle's C_D met the criterion at the end."""
+    """Run `app` in case (serial, niced).  Returns a dict: wall-clock and
+    CPU time [s] and whether every particle's C_D met the criterion at the
+    end."""
     case = Path(case)
     start = time.time()
     with open(case / log, "w") as f:
@@ -117,4 +118,4 @@ def run_to_steady(case, t_conv, window, tolerance, app="superIbmFoam",
     stopped = "steadyDrag: steady at" in (case / log).read_text()
     steady = stopped or (bool(series) and all(is_steady(t, cd, window * t_conv, tolerance)
                                               for t, cd in series.values()))
-    return {"wall_time": wall, "steady": steady}
+    return {"wall_time": wall, "cpu_time": cpu_seconds(case, log), "steady": steady}

@@ -30,7 +30,8 @@ import numpy as np
 from . import cases
 from . import references as ref
 from .particles import particle_series
-from .singleparticle import SHAPES, SIMPLE_BELOW_RE, Case, aspect_ratio, default_domain
+from .singleparticle import (MAX_CO, SHAPES, SIMPLE_BELOW_RE, Case, aspect_ratio,
+                             default_case, default_precursor)
 from .steady import estimate, run_to_steady
 
 REPO = Path(__file__).resolve().parents[2]
@@ -55,19 +56,11 @@ TOLERANCES = {
     "paper": 2.0,
 }
 
-# Steady path defaults (see README and the maxCo study in the report)
-MAX_CO = 2.0
-STEADY_TOLERANCE = 1e-3
-STEADY_WINDOW = 5.0          # convective times d/U
-# endTime, a cap if the criterion never holds: time marching / SIMPLE-C
-# (10 iterations per d/U)
-CONVECTIVE_TIMES = {"transient": 60.0, "simple": 150.0}
 GRID_STUDY = (4, 8, 16, 30)
 # The unsteady wake at Re 1000 never meets the steady stop: marched at
 # maxCo 0.8 for 100 d/U, its coefficients are the means over the second
 # half of the run (the first half is the start-up from the uniform stream)
 UNSTEADY = dict(max_co=0.8, convective_times=100.0)
-PRECURSORS = (4, 8, 16)
 ANGLES = (0, 15, 30, 45, 60, 75, 90)
 
 
@@ -82,29 +75,12 @@ def case_name(shape, re_, angle=None, resolution=8, tag=""):
     return s
 
 
-def default_precursor(algorithm, resolution):
-    """Grid sequencing for SIMPLE-C: the next coarser of PRECURSORS, or
-    None.  SIMPLE-C at low Re converges slowly on every scale beyond a few
-    cells (C_D decays with ~150-500 iterations per e-fold at D/dx = 8), so
-    a start from the converged coarse field saves most of the iterations."""
-    if algorithm != "simple":
-        return None
-    coarser = [r for r in PRECURSORS if r < resolution]
-    return max(coarser) if coarser else None
-
-
 def make(shape, re_, angle=0.0, resolution=8, tag="", **kw):
-    up, down, side = default_domain(re_)
-    algorithm = kw.get("algorithm") or ("simple" if re_ < SIMPLE_BELOW_RE else "transient")
-    params = dict(shape=shape, re=re_, angle=angle, resolution=resolution,
-                  upstream=up, downstream=down, side=side, max_co=MAX_CO,
-                  convective_times=CONVECTIVE_TIMES[algorithm],
-                  steady_tolerance=STEADY_TOLERANCE, steady_window=STEADY_WINDOW,
-                  algorithm=algorithm,
-                  precursor=default_precursor(algorithm, resolution))
-    params.update(kw)
+    """(name, Case): the case of default_case (the tutorials' too) and its
+    name in validation/runs."""
+    c = default_case(shape, re_, angle, resolution, **kw)
     name = case_name(shape, re_, None if shape == "sphere" else angle, resolution, tag)
-    return name, Case(**params)
+    return name, c
 
 
 def all_cases(quick=False):
@@ -196,8 +172,24 @@ def finished(name, case, runs=RUNS):
         if old_stop and stored.get("algorithm") == "simple":
             return None
         if stored == case.params():
-            return res
+            return with_cpu_time(res, runs)
     return None
+
+
+def with_cpu_time(res, runs=RUNS):
+    """A stored result with its CPU time: results written before the CPU
+    time was recorded held the wall-clock time as core-seconds; the
+    solver's log in the run directory gives the CPU time."""
+    if "cpu_time" in res:
+        return res
+    cpu = cases.cpu_seconds(Path(runs) / res["name"])
+    if cpu is None:
+        return res
+    pre = 0.0
+    if res.get("precursor"):
+        f = Path(runs) / res["precursor"] / "result.json"
+        pre = with_cpu_time(json.loads(f.read_text()), runs)["core_seconds"]
+    return {**res, "cpu_time": cpu, "core_seconds": cpu + pre}
 
 
 def precursor_of(name, case):
@@ -277,9 +269,9 @@ def _run_case(name, case, runs, log, mesher=None):
         "steady": run["steady"], "end_time": float(s["Time"][-1]),
         "end_convective_times": float(s["Time"][-1] / case.t_conv),
         "steps": int(len(s["Time"])), "wall_time": run["wall_time"],
-        "mesh_time": mesh_time,
-        # with the precursor's (and its precursors') core-seconds
-        "core_seconds": run["wall_time"] + (pre["core_seconds"] if pre else 0.0),
+        "cpu_time": run["cpu_time"], "mesh_time": mesh_time,
+        # the solver's CPU seconds with the precursor's (and its precursors')
+        "core_seconds": run["cpu_time"] + (pre["core_seconds"] if pre else 0.0),
         "precursor": pre["name"] if pre else None,
         "stop": "range+estimate",
         "d": case.d, "U": case.u,
@@ -506,7 +498,7 @@ def write_csv(path, rows, columns):
 
 CASE_COLUMNS = ["name", "algorithm", "cells", "Cd", "Cl", "Ct", "Cd_window_range", "averaged_over", "Cd_drift_10",
                 "Cd_to_come", "steady", "precursor",
-                "end_convective_times", "steps", "wall_time", "core_seconds"]
+                "end_convective_times", "steps", "wall_time", "cpu_time", "core_seconds"]
 
 
 def plots(results, out):
