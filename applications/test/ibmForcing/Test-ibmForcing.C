@@ -145,35 +145,18 @@ int main(int argc, char *argv[])
             IOobject::MUST_READ, IOobject::NO_WRITE
         )
     );
-    const IOdictionary props
-    (
-        IOobject
-        (
-            "particleProperties", runTime.constant(), mesh,
-            IOobject::MUST_READ, IOobject::NO_WRITE
-        )
-    );
-    const scalar rhoFluid = props.get<scalar>("rhoFluid");
-
-    superDEM::DemSolver dem;
-    const particleInput input(props, dem.system(), particleInput::ibmKeywords());
-    const wordList& names = input.names();
-    const label n = names.size();
-
-    const particleCellMap cellMap(mesh, props.subOrEmptyDict("volumeFraction"));
-    particleCoverage coverage(mesh, n);
+    #include "createParticles.H"
     autoPtr<ibmForcing> forcing =
         ibmForcing::New(props, mesh, names, dem, coverage, 1e-6);
-
     superDEM::ParticleState& ps = dem.system().particles();
     for (label i = 0; i < n; ++i)
     {
-        const Eigen::Matrix3d R(ps.orientation[i].toRotationMatrix());
-        const superDEM::Superquadric& shape = dem.system().particleShape(i);
-        coverage.map(i, cellMap, shape, ps.position[i], R);
-        forcing->map(i, cellMap, shape, ps.position[i], R);
+        forcing->map
+        (
+            i, cellMap, dem.system().particleShape(i), ps.position[i],
+            ps.orientation[i].toRotationMatrix()
+        );
     }
-    coverage.sum();
 
     reportCoverage(mesh, coverage, n);
     reportRates(mesh, forcing(), dem, n);

@@ -50,36 +50,8 @@ int main(int argc, char *argv[])
     const vector force(args.getOrDefault<vector>("force", Zero));
     const vector torque(args.getOrDefault<vector>("torque", Zero));
 
-    const IOdictionary props
-    (
-        IOobject
-        (
-            "particleProperties", runTime.constant(), mesh,
-            IOobject::MUST_READ, IOobject::NO_WRITE
-        )
-    );
-    const scalar rhoFluid = props.get<scalar>("rhoFluid");
-
-    // The DEM set up as immersedBoundary sets it up
-    superDEM::DemSolver dem;
-    const particleInput input(props, dem.system(), particleInput::ibmKeywords());
-    dem.setGravity(toEigen(input.gravity()));
-    dem.setFluidDensity(rhoFluid);
-    const wordList& names = input.names();
-    const label n = names.size();
-
-    const particleCellMap cellMap(mesh, props.subOrEmptyDict("volumeFraction"));
-    particleCoverage coverage(mesh, n);
+    #include "createParticles.H"
     const superDEM::ParticleState& ps = dem.system().particles();
-    for (label i = 0; i < n; ++i)
-    {
-        const Eigen::Matrix3d R(ps.orientation[i].toRotationMatrix());
-        coverage.map
-        (
-            i, cellMap, dem.system().particleShape(i), ps.position[i], R
-        );
-    }
-    coverage.sum();
 
     particleCoupling coupling(props, mesh, names, dem, input, rhoFluid);
 
