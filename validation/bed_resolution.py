@@ -9,7 +9,11 @@ the harmonic level set (harmonic0, see particleCellMap).
 
 Usage: python validation/bed_resolution.py [--resolutions 4 6 8]
            [--forcings matrix viscous] [--fractions radial2 harmonic0]
-           [--velocity 0.4] [--end-time 0.05]
+           [--velocity 0.4] [--end-time 0.05] [--column 0.4]
+--column shortens the column above the distributor (the upper tap 0.05 m
+below its top) for the fine grids: below minimum fluidisation nothing
+rises above the packed bed (0.11 m), and the pressure drop between the
+distributor and any plane above the bed is the same.
 Results: validation/results/bed_resolution.csv and bed_resolution.png; a
 case whose row exists is not run again (delete the row to repeat it)."""
 
@@ -37,15 +41,17 @@ FRACTIONS = {
     "radial2": "{ maxDepth 2; refineBand 0.25; levelSet radial; remapTolerance 0.05; }",
     "harmonic0": "{ maxDepth 0; levelSet harmonic; remapTolerance 0.05; }",
 }
-FIELDS = ["forcing", "fraction", "resolution", "cells", "U", "dP", "ergun", "error_percent",
+FIELDS = ["forcing", "fraction", "resolution", "column", "cells", "U", "dP", "ergun", "error_percent",
           "bvk", "bvk_error_percent", "height", "voidage", "steps", "wall_seconds"]
 
 
-def run_case(forcing, fraction, resolution, velocity, end_time):
-    run_dir = RUNS / f"{forcing}-{fraction}-r{resolution:g}"
+def run_case(forcing, fraction, resolution, velocity, end_time, column=0.4):
+    run_dir = RUNS / f"{forcing}-{fraction}-r{resolution:g}-c{column:g}"
     if run_dir.exists():
         shutil.rmtree(run_dir)
     case = bed.copy_case(run_dir)
+    bed.set_entry(case / "system/bedParameters", "height", column)
+    bed.set_entry(case / "system/bedParameters", "tapHeight", min(0.31, column - 0.05))
     bed.set_schedule(case, [(0, velocity)])
     bed.set_entry(case / "system/controlDict", "endTime", end_time)
     bed.set_entry(case / "system/controlDict", "writeInterval", end_time)
@@ -68,7 +74,7 @@ def run_case(forcing, fraction, resolution, velocity, end_time):
     height = s["height_half"]
     voidage = 1 - volume / (WIDTH * WIDTH * height)
     row = {
-        "forcing": forcing, "fraction": fraction, "resolution": resolution,
+        "forcing": forcing, "fraction": fraction, "resolution": resolution, "column": column,
         "cells": cases.number_of_cells(case), "U": velocity, "dP": f"{dp[steady].mean():.4g}",
         "height": f"{height:.4g}", "voidage": f"{voidage:.4f}", "steps": len(t),
         "wall_seconds": f"{wall:.0f}",
@@ -86,6 +92,8 @@ def with_references(row):
         row[error] = f"{100 * (dp / ref - 1):+.1f}"
     if not row.get("fraction"):
         row["fraction"] = "radial2"
+    if not row.get("column"):
+        row["column"] = 0.4
     return row
 
 
@@ -97,18 +105,22 @@ def main():
     ap.add_argument("--fractions", nargs="+", default=["radial2"], choices=sorted(FRACTIONS))
     ap.add_argument("--velocity", type=float, default=0.4)
     ap.add_argument("--end-time", type=float, default=0.05)
+    ap.add_argument("--column", type=float, default=0.4,
+                    help="column height above the distributor [m]")
     args = ap.parse_args()
 
     RESULTS.mkdir(parents=True, exist_ok=True)
     out = RESULTS / "bed_resolution.csv"
     rows = [with_references(r) for r in csv.DictReader(open(out))] if out.exists() else []
-    done = {(r["forcing"], r["fraction"], float(r["resolution"]), float(r["U"])) for r in rows}
-    todo = [(f, v, res) for f in args.forcings for v in args.fractions for res in args.resolutions
-            if (f, v, res, args.velocity) not in done]
+    done = {(r["forcing"], r["fraction"], float(r["resolution"]), float(r["U"]),
+             float(r["column"])) for r in rows}
+    todo = [(f, v, res) for res in args.resolutions for f in args.forcings for v in args.fractions
+            if (f, v, res, args.velocity, args.column) not in done]
     for forcing, fraction, res in todo:
-        print(f"bed_resolution: {forcing} {fraction} D/dx {res:g} U {args.velocity:g}",
-              flush=True)
-        rows.append(run_case(forcing, fraction, res, args.velocity, args.end_time))
+        print(f"bed_resolution: {forcing} {fraction} D/dx {res:g} U {args.velocity:g} "
+              f"column {args.column:g} m", flush=True)
+        rows.append(run_case(forcing, fraction, res, args.velocity, args.end_time,
+                             args.column))
         with open(out, "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=FIELDS)
             w.writeheader()
