@@ -3,6 +3,7 @@ box at a random-packing solid fraction, a restart continues bit for bit, and
 bad particle descriptions stop with a FatalIOError naming the problem."""
 
 import math
+import shutil
 
 import numpy as np
 import pytest
@@ -79,6 +80,36 @@ def test_pack_settles_inside_the_box(sphere_pack):
     assert x[:, 2].min() >= r * 0.99
     assert x[:, 2].max() < 0.1
     assert np.linalg.norm(state["velocity"], axis=1).max() < 0.05
+
+
+def test_a_state_places_the_insertion_in_a_lowered_box(sphere_pack, tmp_path):
+    """The bed tutorials lower the box's lid onto the packed bed before the
+    gas runs. A random insertion of the dictionary's 150 spheres no longer
+    fits below it (solid fraction 0.44 of the box; random sequential
+    addition jams near 0.38), but the restart state places every particle:
+    the insertion only counts them, and the pack continues where it rested."""
+    case, _ = sphere_pack
+    last = packing.latest_time(case)
+    runs = {}
+    for name, lid in (("same", 0.3), ("lowered", 0.05)):
+        runs[name] = tmp_path / name
+        shutil.copytree(case, runs[name])
+        props = runs[name] / "constant/particleProperties"
+        props.write_text(props.read_text().replace(
+            f"max ({BOX:g} {BOX:g} 0.3); material wall",
+            f"max ({BOX:g} {BOX:g} {lid:g}); material wall"))
+        (runs[name] / "system/controlDict").write_text(control(float(last) + 0.01, 0.01))
+        log = cases.run(runs[name], "superDEMFoam").read_text()
+        assert "inserted 150 particles 'beads' (placed by the state" in log
+    # the lid is above the pack: the two continue identically
+    a, b = (packing.read_state(runs[k], packing.latest_time(runs[k])) for k in runs)
+    assert packing.latest_time(runs["lowered"]) != last
+    for key in ("position", "velocity", "quaternion"):
+        assert np.array_equal(a[key], b[key]), key
+    # without a state the same box is refused, as before
+    fresh = make_case(tmp_path / "fresh", SPHERE_POUR.replace("0.3); number", "0.05); number"))
+    with pytest.raises(RuntimeError, match="particles fit into"):
+        cases.run(fresh, "superDEMFoam")
 
 
 def test_pack_solid_fraction_is_a_random_packing(sphere_pack):

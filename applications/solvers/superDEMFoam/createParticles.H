@@ -31,7 +31,8 @@ const Foam::particleInput input
 (
     particleProperties,
     dem.system(),
-    Foam::particleInput::ibmKeywords()
+    Foam::particleInput::ibmKeywords(),
+    Foam::particleInput::stateExists(runTime)
 );
 const Foam::label nParticles = input.names().size();
 dem.setGravity(Foam::toEigen(input.gravity()));

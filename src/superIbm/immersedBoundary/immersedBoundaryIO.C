@@ -83,7 +83,8 @@ void Foam::immersedBoundary::readParticles()
         (
             dict,
             dem_.system(),
-            particleInput::ibmKeywords()
+            particleInput::ibmKeywords(),
+            particleInput::stateExists(mesh_.time())
         )
     );
     names_ = input_->names();

@@ -318,7 +318,29 @@ Foam::label Foam::particleInput::insert
     const word method(d.get<word>("method"));
     const label before = ps.size();
     std::size_t added = 0;
-    if (method == "random")
+    if (method != "random" && method != "lattice")
+    {
+        FatalIOErrorInFunction(d)
+            << "insertion " << name << ": method '" << method
+            << "', expected random or lattice" << exit(FatalIOError);
+    }
+    if (placedByState_)
+    {
+        // Counted and described here, placed by the restart state
+        const Eigen::Vector3d centre(toEigen(0.5*(lo + hi)));
+        for (label k = 0; k < n; ++k)
+        {
+            const std::size_t i = ps.addParticle
+            (
+                t.shape, t.material, centre, t.orientation, t.velocity,
+                t.omega, t.mode
+            );
+            ps.particles().prescribedVelocity[i] = t.velocity;
+            ps.particles().prescribedOmega[i] = t.omega;
+        }
+        added = n;
+    }
+    else if (method == "random")
     {
         const label attempts = d.getOrDefault<label>("maxAttempts", 1000);
         if (attempts < 1)
@@ -341,12 +363,6 @@ Foam::label Foam::particleInput::insert
         }
         added = ins.lattice(ps, t, toEigen(lo), toEigen(hi), n, spacing, jitter);
     }
-    else
-    {
-        FatalIOErrorInFunction(d)
-            << "insertion " << name << ": method '" << method
-            << "', expected random or lattice" << exit(FatalIOError);
-    }
     if (label(added) < n)
     {
         FatalIOErrorInFunction(d)
@@ -356,8 +372,8 @@ Foam::label Foam::particleInput::insert
     }
     inserted_.append(Tuple2<word, label>(name, n));
     Info<< "particleInput: inserted " << n << " particles '" << name
-        << "' (" << method << ", " << n*m << " kg) from index "
-        << before << endl;
+        << "' (" << (placedByState_ ? word("placed by the state") : method)
+        << ", " << n*m << " kg) from index " << before << endl;
     return n;
 }
 
@@ -605,12 +621,14 @@ Foam::particleInput::particleInput
 (
     const dictionary& dict,
     superDEM::ParticleSystem& ps,
-    const wordList& callerKeywords
+    const wordList& callerKeywords,
+    const bool placedByState
 )
 :
     names_(),
     gravity_(Zero),
-    inserted_()
+    inserted_(),
+    placedByState_(placedByState)
 {
     wordList allowed
     ({
@@ -629,7 +647,10 @@ Foam::particleInput::particleInput
             << exit(FatalIOError);
     }
     checkNames(dict);
-    checkOverlaps(dict, ps);
+    if (!placedByState_)
+    {
+        checkOverlaps(dict, ps);
+    }
 }
 
 

@@ -159,6 +159,10 @@ class particleInput
         //- Number of particles from each insertion
         List<Tuple2<word, label>> inserted_;
 
+        //- A restart state will place every particle (readState): the
+        //  insertions only count and describe theirs
+        bool placedByState_;
+
 
     // Private Member Functions
 
@@ -254,12 +258,17 @@ public:
 
         //- Read dict into ps (which should be empty). callerKeywords: the
         //  further top-level entries the caller reads (all others are
-        //  errors)
+        //  errors). placedByState: a restart state will set every
+        //  particle's position (stateExists), so the insertions do not
+        //  place theirs (a random placement may not fit a box lowered
+        //  since the packing) and the dictionary's positions are not
+        //  checked for overlaps
         particleInput
         (
             const dictionary& dict,
             superDEM::ParticleSystem& ps,
-            const wordList& callerKeywords
+            const wordList& callerKeywords,
+            const bool placedByState = false
         );
 
 
@@ -282,6 +291,10 @@ public:
         {
             return inserted_;
         }
+
+        //- Whether <timeName>/uniform/particleState exists (readState
+        //  then sets the particles)
+        static bool stateExists(const Time& runTime);
 
         //- Overwrite the state of dem from <timeName>/uniform/particleState;
         //  returns it (for the caller's own entries), or an empty pointer

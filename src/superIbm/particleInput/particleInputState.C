@@ -18,22 +18,40 @@ using namespace Foam::particleEntries;
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+namespace
+{
+
+//- The IOobject of <timeName>/uniform/particleState
+Foam::IOobject stateObject(const Foam::Time& runTime)
+{
+    return Foam::IOobject
+    (
+        "particleState",
+        runTime.timeName(),
+        "uniform",
+        runTime,
+        Foam::IOobject::MUST_READ,
+        Foam::IOobject::NO_WRITE,
+        false
+    );
+}
+
+} // End anonymous namespace
+
+
+bool Foam::particleInput::stateExists(const Time& runTime)
+{
+    return !checkedDictionaryFile(stateObject(runTime)).empty();
+}
+
+
 Foam::autoPtr<Foam::IOdictionary> Foam::particleInput::readState
 (
     const Time& runTime,
     superDEM::DemSolver& dem
 ) const
 {
-    IOobject io
-    (
-        "particleState",
-        runTime.timeName(),
-        "uniform",
-        runTime,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
+    IOobject io(stateObject(runTime));
 
     // Time 0 is the initial time: without a state the particles start as
     // the dictionary describes them. Any other start time is a restart,
