@@ -1,8 +1,9 @@
 """Fixed-bed pressure drop of the Vollmari sphere bed against resolution and
 forcing: the -quick cross-section (0.0288 m square, the same packed bed at
 every resolution), gas at a constant superficial velocity below minimum
-fluidisation, Delta P averaged once the flow is steady, against Ergun and
-against the random-array drag of Beetstra et al. (2007) at the packed bed's
+fluidisation, Delta P averaged once the flow is steady, against Ergun, the
+random-array drag of Beetstra et al. (2007) and the packed-bed law with the
+column's wall effect of Eisfeld and Schnitzlein (2001) at the packed bed's
 own height and voidage. The covered fractions are either the tetrahedra
 refined twice on the radial distance (radial2) or cell-sized tetrahedra on
 the harmonic level set (harmonic0, see particleCellMap).
@@ -42,7 +43,8 @@ FRACTIONS = {
     "harmonic0": "{ maxDepth 0; levelSet harmonic; remapTolerance 0.05; }",
 }
 FIELDS = ["forcing", "fraction", "resolution", "column", "cells", "U", "dP", "ergun", "error_percent",
-          "bvk", "bvk_error_percent", "height", "voidage", "steps", "wall_seconds"]
+          "bvk", "bvk_error_percent", "eisfeld", "eisfeld_error_percent", "height", "voidage",
+          "steps", "wall_seconds"]
 
 
 def run_case(forcing, fraction, resolution, velocity, end_time, column=0.4):
@@ -83,11 +85,15 @@ def run_case(forcing, fraction, resolution, velocity, end_time, column=0.4):
 
 
 def with_references(row):
-    """The Ergun and Beetstra pressure drops of a row and its errors."""
+    """The Ergun, Beetstra and Eisfeld-Schnitzlein (the wall effect of the
+    square column, its side the hydraulic diameter) pressure drops of a row
+    and its errors."""
     args = (float(row["U"]), float(row["height"]), float(row["voidage"]), 7.2e-3, 1.2, 1.8e-5)
     dp = float(row["dP"])
     for key, error, ref in (("ergun", "error_percent", bed.ergun(*args)),
-                            ("bvk", "bvk_error_percent", bed.beetstra_dp(*args))):
+                            ("bvk", "bvk_error_percent", bed.beetstra_dp(*args)),
+                            ("eisfeld", "eisfeld_error_percent",
+                             bed.eisfeld_schnitzlein(*args, WIDTH))):
         row[key] = f"{ref:.4g}"
         row[error] = f"{100 * (dp / ref - 1):+.1f}"
     if not row.get("fraction"):
@@ -142,6 +148,8 @@ def plot(rows):
     if rows:
         ax.axhline(float(rows[0]["bvk"]) / float(rows[0]["ergun"]), color="k", ls=":",
                    label="Beetstra et al.")
+        ax.axhline(float(rows[0]["eisfeld"]) / float(rows[0]["ergun"]), color="k", ls="-.",
+                   label="Eisfeld-Schnitzlein (walls)")
     ax.set(xlabel="D/dx", ylabel="ΔP / Ergun", yscale="log",
            title="fixed sphere bed, 4 d square")
     ax.legend()

@@ -108,6 +108,21 @@ def ergun(u, height, voidage, d, rho, mu, sphericity=1.0):
                      + 1.75 * rho * u * u * (1 - e) / (e ** 3 * ds))
 
 
+def eisfeld_schnitzlein(u, height, voidage, d, rho, mu, column):
+    """Fixed-bed pressure drop [Pa] with the wall effect of a column of
+    (hydraulic) diameter `column`, Eisfeld & Schnitzlein (2001), spheres:
+    psi = K1 A_w^2/Re (1 - e)^2/e^3 + A_w/B_w (1 - e)/e^3, psi = Delta P d
+    /(H rho u^2), Re = rho u d/mu, A_w = 1 + 2/(3 (D/d)(1 - e)),
+    B_w = (k1 (d/D)^2 + k2)^2, K1 = 154, k1 = 1.15, k2 = 0.87 (their fit
+    to 2300 measurements, D/d 1.6-250)."""
+    e = voidage
+    re = rho * u * d / mu
+    a_w = 1 + 2 / (3 * (column / d) * (1 - e))
+    b_w = (1.15 * (d / column) ** 2 + 0.87) ** 2
+    psi = 154 * a_w ** 2 / re * (1 - e) ** 2 / e ** 3 + a_w / b_w * (1 - e) / e ** 3
+    return psi * height * rho * u * u / d
+
+
 def beetstra_dp(u, height, voidage, d, rho, mu):
     """Fixed-bed pressure drop [Pa] from the drag of random sphere arrays of
     Beetstra, van der Hoef & Kuipers (2007): the bed's particles, each with
