@@ -173,3 +173,27 @@ def test_tenneti_holzer_sommerfeld_by_hand():
     for phi in (0.1, 0.4):
         assert (r.tenneti_holzer_sommerfeld(phi, 10, 0.85, 0.8, 0.9)
                 > r.tenneti_holzer_sommerfeld(phi, 10))
+
+
+def test_packed_bed_laws_of_the_bed_summary():
+    from superibm import bed
+    u, h, e, d, rho, mu = 0.4, 0.11, 0.48, 7.2e-3, 1.2, 1.8e-5
+    re = rho * u * d / mu
+    scale = h * rho * u * u / d          # Delta P = psi scale
+    # Ergun by hand: psi = 150 (1-e)^2/(e^3 Re) + 1.75 (1-e)/e^3
+    assert bed.ergun(u, h, e, d, rho, mu) == pytest.approx(
+        scale * (150 * 0.52**2 / (0.48**3 * re) + 1.75 * 0.52 / 0.48**3))
+    # Eisfeld-Schnitzlein, a column 4 d wide: A_w = 1 + 2/(3 4 0.52), B_w =
+    # (1.15/16 + 0.87)^2
+    a_w, b_w = 1 + 2 / (12 * 0.52), (1.15 / 16 + 0.87) ** 2
+    psi = 154 * a_w**2 / re * 0.52**2 / 0.48**3 + a_w / b_w * 0.52 / 0.48**3
+    assert bed.eisfeld_schnitzlein(u, h, e, d, rho, mu, 4 * d) == pytest.approx(scale * psi)
+    # without walls: A_w = 1, B_w = 0.87^2
+    wide = scale * (154 / re * 0.52**2 / 0.48**3 + 0.52 / (0.87**2 * 0.48**3))
+    assert bed.eisfeld_schnitzlein(u, h, e, d, rho, mu, 1e6 * d) == pytest.approx(wide, rel=1e-5)
+    # the walls of a narrow column raise it: here by 27 %, to about Ergun
+    narrow = bed.eisfeld_schnitzlein(u, h, e, d, rho, mu, 4 * d)
+    assert narrow / wide == pytest.approx(1.27, abs=0.01)
+    # Beetstra et al.: Delta P = 18 phi H mu U F/(d^2 (1 - phi)) with their F
+    assert bed.beetstra_dp(u, h, e, d, rho, mu) == pytest.approx(
+        18 * 0.52 * h * mu * u * r.beetstra(0.52, re) / (d * d * 0.48))
