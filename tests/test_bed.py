@@ -188,3 +188,25 @@ def test_particle_series_names_must_exist(tmp_path):
     case = two_spheres_case(tmp_path, 0.0, series="(left middle)")
     with pytest.raises(RuntimeError, match="particles: no particle named middle"):
         cases.run(case, "superIbmFoam")
+
+
+def test_interior_pressure_drop_is_the_bed_gradient(tmp_path):
+    """bed.interior_pressure_drop on a column of 2 x 2 x 10 cubes: the
+    fluid-weighted layer means of p have the fluid's slope, whatever the
+    fully covered cells hold (here a slope of their own)."""
+    nw, nh, height = 2, 10, 0.1
+    (tmp_path / "system").mkdir()
+    (tmp_path / "system/bedParameters").write_text(
+        f"nWidth {nw};\nnHeight {nh};\nheight {height};\n")
+    z = np.repeat((np.arange(nh) + 0.5) * height / nh, nw * nw)
+    solid = np.tile([0.0, 0.0, 1.0, 0.5], nh)
+    p = 100 - 400 * z + (solid == 1) * 5000 * z     # kinematic; the fluid's slope 400
+    folder = tmp_path / "0.05"
+    folder.mkdir()
+    for name, values in (("p", p), ("ibmVolumeFraction", solid)):
+        (folder / name).write_text(
+            "FoamFile { version 2.0; format ascii; class volScalarField; object %s; }\n"
+            "dimensions [0 0 0 0 0 0 0];\ninternalField nonuniform List<scalar> %d (%s);\n"
+            "boundaryField {}\n" % (name, values.size, " ".join(f"{v:.12g}" for v in values)))
+    dp = bed.interior_pressure_drop(tmp_path, "0.05", 1.2, 0.11)
+    assert dp == pytest.approx(1.2 * 400 * 0.11, rel=1e-9)

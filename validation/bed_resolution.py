@@ -4,9 +4,12 @@ every resolution), gas at a constant superficial velocity below minimum
 fluidisation, Delta P averaged once the flow is steady, against Ergun, the
 random-array drag of Beetstra et al. (2007) and the packed-bed law with the
 column's wall effect of Eisfeld and Schnitzlein (2001) at the packed bed's
-own height and voidage. The covered fractions are either the tetrahedra
-refined twice on the radial distance (radial2) or cell-sized tetrahedra on
-the harmonic level set (harmonic0, see particleCellMap).
+own height and voidage. dP is the taps' (distributor to upper tap),
+dP_interior the pressure gradient inside the bed times its height
+(bed.interior_pressure_drop), which holds nothing of the distributor face.
+The covered fractions are either the tetrahedra refined twice on the
+radial distance (radial2) or cell-sized tetrahedra on the harmonic level
+set (harmonic0, see particleCellMap).
 
 Usage: python validation/bed_resolution.py [--resolutions 4 6 8]
            [--forcings matrix viscous] [--fractions radial2 harmonic0]
@@ -42,16 +45,34 @@ FRACTIONS = {
     "radial2": "{ maxDepth 2; refineBand 0.25; levelSet radial; remapTolerance 0.05; }",
     "harmonic0": "{ maxDepth 0; levelSet harmonic; remapTolerance 0.05; }",
 }
-FIELDS = ["forcing", "fraction", "resolution", "column", "cells", "U", "dP", "ergun", "error_percent",
+FIELDS = ["forcing", "fraction", "resolution", "column", "cells", "U", "dP", "dP_interior",
+          "ergun", "error_percent",
           "bvk", "bvk_error_percent", "eisfeld", "eisfeld_error_percent", "height", "voidage",
           "steps", "wall_seconds"]
 
 
+def run_dir(forcing, fraction, resolution, column):
+    return RUNS / f"{forcing}-{fraction}-r{resolution:g}-c{column:g}"
+
+
+def with_interior(row, end_time):
+    """The row with dP_interior (bed.interior_pressure_drop at end_time)
+    where its run directory is there to give it."""
+    if not row.get("dP_interior"):
+        case = run_dir(row["forcing"], row["fraction"], float(row["resolution"]),
+                       float(row["column"])) / "spheres"
+        time = f"{end_time:g}"
+        if (case / time / "p").is_file():
+            dp = bed.interior_pressure_drop(case, time, 1.2, float(row["height"]))
+            row["dP_interior"] = f"{dp:.4g}"
+    return row
+
+
 def run_case(forcing, fraction, resolution, velocity, end_time, column=0.4):
-    run_dir = RUNS / f"{forcing}-{fraction}-r{resolution:g}-c{column:g}"
-    if run_dir.exists():
-        shutil.rmtree(run_dir)
-    case = bed.copy_case(run_dir)
+    folder = run_dir(forcing, fraction, resolution, column)
+    if folder.exists():
+        shutil.rmtree(folder)
+    case = bed.copy_case(folder)
     bed.set_entry(case / "system/bedParameters", "height", column)
     bed.set_entry(case / "system/bedParameters", "tapHeight", min(0.31, column - 0.05))
     bed.set_schedule(case, [(0, velocity)])
@@ -81,7 +102,7 @@ def run_case(forcing, fraction, resolution, velocity, end_time, column=0.4):
         "height": f"{height:.4g}", "voidage": f"{voidage:.4f}", "steps": len(t),
         "wall_seconds": f"{wall:.0f}",
     }
-    return with_references(row)
+    return with_interior(with_references(row), end_time)
 
 
 def with_references(row):
@@ -117,7 +138,8 @@ def main():
 
     RESULTS.mkdir(parents=True, exist_ok=True)
     out = RESULTS / "bed_resolution.csv"
-    rows = [with_references(r) for r in csv.DictReader(open(out))] if out.exists() else []
+    rows = ([with_interior(with_references(r), args.end_time) for r in csv.DictReader(open(out))]
+            if out.exists() else [])
     done = {(r["forcing"], r["fraction"], float(r["resolution"]), float(r["U"]),
              float(r["column"])) for r in rows}
     todo = [(f, v, res) for res in args.resolutions for f in args.forcings for v in args.fractions

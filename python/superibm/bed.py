@@ -53,6 +53,26 @@ def pressure_drop(case, rho_fluid):
     return low[:n, 0], rho_fluid * (low[:n, 1] - high[:n, 1])
 
 
+def interior_pressure_drop(case, time, rho_fluid, bed_height, z_low=0.02, z_high=0.09):
+    """The pressure drop of the bed from the pressure gradient inside it
+    [Pa]: the fluid-weighted mean of p over the horizontal cell layers of
+    the case's column mesh (system/bedParameters: nWidth x nWidth x
+    nHeight cubes over height), its slope between z_low and z_high times
+    bed_height. Unlike the taps it holds nothing of the distributor face
+    or of the bed's top."""
+    text = (Path(case) / "system/bedParameters").read_text()
+    get = lambda k: float(re.search(rf"^{k}\s+([0-9.eE+-]+);", text, re.M)[1])  # noqa: E731
+    nw, nh, height = int(get("nWidth")), int(get("nHeight")), get("height")
+    folder = Path(case) / str(time)
+    p = read_internal_field(folder / "p").reshape(nh, nw * nw)
+    solid = read_internal_field(folder / "ibmVolumeFraction").reshape(nh, nw * nw)
+    fluid = 1 - solid
+    mean = (fluid * p).sum(axis=1) / np.maximum(fluid.sum(axis=1), 1e-30)
+    z = (np.arange(nh) + 0.5) * height / nh
+    low, high = np.interp([z_low, z_high], z, mean)
+    return rho_fluid * (low - high) / (z_high - z_low) * bed_height
+
+
 def bed_series(case):
     """bedSeries columns by name."""
     names = ("time particles mass zMean z95 zMax uzMean kineticEnergy maxOverlap "
