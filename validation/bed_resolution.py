@@ -149,12 +149,17 @@ def main():
               f"column {args.column:g} m", flush=True)
         rows.append(run_case(forcing, fraction, res, args.velocity, args.end_time,
                              args.column))
-        with open(out, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=FIELDS)
-            w.writeheader()
-            w.writerows(rows)
+        write_rows(out, rows)
         print("  ", rows[-1], flush=True)
+    write_rows(out, rows)      # the references of rows written before them
     plot(rows)
+
+
+def write_rows(out, rows):
+    with open(out, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=FIELDS)
+        w.writeheader()
+        w.writerows(rows)
 
 
 def plot(rows):
