@@ -347,6 +347,17 @@ def coefficients(dest):
             "Cd_change_100": float(abs(cd - back[col["Cd"]]) / abs(cd))}
 
 
+def with_cpu_time(res, dest):
+    """A level's stored result with simpleFoam's CPU time as core_seconds:
+    results stored before the CPU time was recorded held the wall-clock
+    time there; the log in dest has the CPU time."""
+    if "wall_time" in res:
+        return res
+    cpu = cases.cpu_seconds(dest, "log.simpleFoam")
+    return {**res, "wall_time": res["core_seconds"],
+            "core_seconds": res["core_seconds"] if cpu is None else cpu}
+
+
 def run_level(case, level, dest, log=print):
     """Run one level unless dest/result.json holds its result."""
     dest = Path(dest)
@@ -355,13 +366,7 @@ def run_level(case, level, dest, log=print):
     if f.is_file():
         res = json.loads(f.read_text())
         if res.get("params") == p:
-            if "wall_time" not in res:
-                # stored before the CPU time was recorded: core_seconds held
-                # the wall-clock time; simpleFoam's log has the CPU time
-                res = {**res, "wall_time": res["core_seconds"],
-                       "core_seconds": cases.cpu_seconds(dest, "log.simpleFoam")
-                       or res["core_seconds"]}
-            return res
+            return with_cpu_time(res, dest)
     if dest.exists():
         shutil.rmtree(dest)
     write(case, level, dest)

@@ -72,7 +72,7 @@ def finished_reference(name, case, runs):
         res = json.loads(f.read_text())
         if res.get("params") != bodyfitted.params(case, lv):
             return None
-        out.append(res)
+        out.append(bodyfitted.with_cpu_time(res, f.parent))
     return out
 
 
