@@ -191,12 +191,12 @@ void Foam::immersedBoundary::reportScene() const
         << " spheres on the exact sphere path)" << nl
         << "    covered volume " << covered << " m3, particles "
         << exact << " m3 (" << 100*(covered/exact - 1) << " %)" << nl;
-    if (!anyMoving_)
+    if (!anyMoving())
     {
         Info<< "    all particles fixed: volume fraction computed once,"
             << " no DEM" << nl;
     }
-    else if (!anyFree_)
+    else if (!anyFree())
     {
         Info<< "    no free particles: no DEM, prescribed motion only" << nl;
     }
@@ -204,7 +204,7 @@ void Foam::immersedBoundary::reportScene() const
     {
         Info<< "    single free particle: no neighbour search" << nl;
     }
-    if (anyFree_)
+    if (anyFree())
     {
         // Time scales the DEM cannot step stop the run here, before the
         // first fluid solve (with adjustTimeStep maxDeltaT limits the step)
@@ -251,8 +251,6 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
     maxFractionGap_(1e-6),
     innerMomentumValid_(false),
     coupling_(),
-    anyMoving_(false),
-    anyFree_(false),
     cost_(Zero),
     costSteps_(0),
     lastCostReport_(0),
@@ -290,7 +288,7 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
 
     // A fresh start: the fluid inside moving particles is that of the
     // initial field (a restart has read it with the particle state)
-    if (anyMoving_ && !innerMomentumValid_)
+    if (anyMoving() && !innerMomentumValid_)
     {
         innerMomenta(U, innerMomentum_, innerAngularMomentum_);
         innerMomentumValid_ = true;
@@ -298,7 +296,7 @@ Foam::immersedBoundary::immersedBoundary(const volVectorField& U)
 
     reportScene();
 
-    if (anyFree_)
+    if (anyFree())
     {
         bed_.reset
         (
@@ -360,7 +358,7 @@ void Foam::immersedBoundary::update(const volVectorField& U)
     forcing_->loads(U, rhoFluid_, hydroForce_, hydroTorque_);
 
     // Rate of change of the fluid momentum inside moving particles
-    if (anyMoving_)
+    if (anyMoving())
     {
         List<vector> P(names_.size()), L(names_.size());
         innerMomenta(U, P, L);
@@ -379,7 +377,7 @@ void Foam::immersedBoundary::update(const volVectorField& U)
     }
     addCost(costPart::loads);
 
-    if (anyMoving_)
+    if (anyMoving())
     {
         coupling_->move
         (

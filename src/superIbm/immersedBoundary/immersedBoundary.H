@@ -249,12 +249,6 @@ class immersedBoundary
         //  the step limit
         autoPtr<particleCoupling> coupling_;
 
-        //- True when any particle moves (eps recomputed every step)
-        bool anyMoving_;
-
-        //- True when any particle is free (DEM called)
-        bool anyFree_;
-
         //- Invariant checks (free particles only)
         autoPtr<bedMonitor> bed_;
 
@@ -412,10 +406,16 @@ public:
             return names_.size();
         }
 
-        //- True when any particle is free
+        //- True when any particle moves (eps recomputed every step)
+        bool anyMoving() const
+        {
+            return coupling_.valid() && coupling_->anyMoving();
+        }
+
+        //- True when any particle is free (DEM called)
         bool anyFree() const
         {
-            return anyFree_;
+            return coupling_.valid() && coupling_->anyFree();
         }
 
         //- The DEM with the particles

@@ -92,13 +92,6 @@ void Foam::immersedBoundary::readParticles()
     dem_.setGravity(toEigen(gravity_));
     dem_.setFluidDensity(rhoFluid_);
 
-    const superDEM::ParticleState& ps = dem_.system().particles();
-    forAll(names_, i)
-    {
-        anyMoving_ = anyMoving_ || ps.mode[i] != superDEM::MotionMode::Fixed;
-        anyFree_ = anyFree_ || ps.mode[i] == superDEM::MotionMode::Free;
-    }
-
     coupling_.reset
     (
         new particleCoupling(dict, mesh_, names_, dem_, input_(), rhoFluid_)

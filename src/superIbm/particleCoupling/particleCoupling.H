@@ -169,6 +169,16 @@ public:
         //  and DEM sub-step count
         scalar maxDeltaT(const particleCoverage& coverage) const;
 
+        //- Any particle moves (prescribed or free), any is free
+        bool anyMoving() const
+        {
+            return anyMoving_;
+        }
+        bool anyFree() const
+        {
+            return anyFree_;
+        }
+
         //- DEM sub-steps of the last fluid step
         label subSteps() const
         {
