@@ -242,8 +242,8 @@ class ArrayCase:
         if self.is_sphere:
             return 0.5
         a, b, c = self.half_lengths()
-        return superquadric_bounding_radius(a, b, c, shape_spec(self.shape)[2],
-                                            shape_spec(self.shape)[3])
+        _, _, e1, e2 = shape_spec(self.shape)
+        return superquadric_bounding_radius(a, b, c, e1, e2)
 
     def realisation(self):
         """(positions (n, 3), quaternions (n, 4) or None for spheres), made

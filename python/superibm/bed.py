@@ -60,9 +60,9 @@ def interior_pressure_drop(case, time, rho_fluid, bed_height, z_low=0.02, z_high
     nHeight cubes over height), its slope between z_low and z_high times
     bed_height. Unlike the taps it holds nothing of the distributor face
     or of the bed's top."""
-    text = (Path(case) / "system/bedParameters").read_text()
-    get = lambda k: float(re.search(rf"^{k}\s+([0-9.eE+-]+);", text, re.M)[1])  # noqa: E731
-    nw, nh, height = int(get("nWidth")), int(get("nHeight")), get("height")
+    params = Path(case) / "system/bedParameters"
+    nw, nh = (int(cases.get_entry(params, k)) for k in ("nWidth", "nHeight"))
+    height = float(cases.get_entry(params, "height"))
     folder = Path(case) / str(time)
     p = read_internal_field(folder / "p").reshape(nh, nw * nw)
     solid = read_internal_field(folder / "ibmVolumeFraction").reshape(nh, nw * nw)

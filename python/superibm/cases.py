@@ -68,6 +68,14 @@ def run(case, *cmd, log=None, parallel=0):
     return log
 
 
+def get_entry(dict_file, key):
+    """The value of an entry (a/b for a sub-dictionary's) of an OpenFOAM
+    dictionary as foamDictionary prints it, macros expanded."""
+    return subprocess.run(["foamDictionary", str(dict_file), "-entry", key, "-value"],
+                          check=True, env=foam_env(), capture_output=True,
+                          text=True).stdout.strip()
+
+
 def set_entry(dict_file, key, value):
     """Set a top-level entry of an OpenFOAM dictionary with foamDictionary."""
     subprocess.run(["foamDictionary", str(dict_file), "-entry", key, "-set", str(value)],

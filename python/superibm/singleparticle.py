@@ -237,8 +237,9 @@ class Case:
 
     def __init__(self, shape="sphere", re=100.0, angle=0.0, resolution=8.0,
                  upstream=5.0, downstream=15.0, side=5.0,
-                 growth=1.2, convective_times=30.0, max_co=2.0,
-                 steady_tolerance=1e-3, steady_window=5.0, algorithm=None,
+                 growth=1.2, convective_times=30.0, max_co=MAX_CO,
+                 steady_tolerance=STEADY_TOLERANCE, steady_window=STEADY_WINDOW,
+                 algorithm=None,
                  max_viscous_number=1.0, steady_stop=True, initial=None,
                  precursor=None, extrapolation=None, forcing=None, convection=None):
         shape_spec(shape)   # a ValueError for an unknown or malformed shape

@@ -19,7 +19,7 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(os.environ.get("SUPERIBMFOAM_DIR",
                                            Path(__file__).resolve().parents[2])) / "python"))
-from superibm import bed, packing, references  # noqa: E402
+from superibm import bed, cases, packing, references  # noqa: E402
 
 RHO_F, MU = 1.2, 1.8e-5
 #- Tolerances [%] of the summary rows
@@ -29,9 +29,7 @@ SPHERICITY_CYLINDER = 0.874
 
 
 def entry(case, file, key):
-    out = subprocess.run(["foamDictionary", file, "-entry", key, "-value"], cwd=case,
-                         check=True, capture_output=True, text=True)
-    return out.stdout.strip()
+    return cases.get_entry(Path(case) / file, key)
 
 
 def particle_shape(case):
