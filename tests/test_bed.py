@@ -18,7 +18,7 @@ RESOLUTION = 3          # D/dx
 U_GAS = 1.2             # [m/s]: the bed fluidises (see small_bed)
 
 
-def small_bed(dest, end_time):
+def small_bed(dest, end_time, schedule=((0, 0), (0.05, U_GAS))):
     """A 3 d wide, 0.3 m tall bed at D/dx 3 with the gas at U_GAS after a
     0.05 s ramp, written every 0.05 s, with the matrix forcing rate."""
     case = bed.copy_case(dest)
@@ -26,10 +26,12 @@ def small_bed(dest, end_time):
     bed.set_entry(params, "height", 0.3)
     bed.set_entry(params, "tapHeight", 0.25)
     bed.set_entry(params, "fillHeight", 0.3)     # the DEM box closes the column
-    bed.set_schedule(case, [(0, 0), (0.05, U_GAS)])
+    bed.set_schedule(case, schedule)
     # The paper's blend: at D/dx 3 its drag is high and the bed lifts at a
-    # gas speed a short test affords (the tutorial's viscous rate would need
-    # several m/s there); the machinery under test is the same
+    # gas speed a short test affords. The tutorial's surface forcing holds
+    # this loose bed down at these resolutions (Delta P 56 % of the weight at
+    # 2 m/s and D/dx 3, 91 % at 2.4 m/s and D/dx 4); the machinery under
+    # test is the same
     bed.set_entry(case / "constant/particleProperties", "forcing",
                   "{ method fraction; scale matrix; }")
     control = case / "system/controlDict"
@@ -83,6 +85,31 @@ def test_small_bed_fluidises_at_its_weight(fluidised):
     assert below and 0 < float(below[0]["reference"]) <= float(plateau[0]["reference"])
     assert (case / "postProcessing/bed/pressure.png").is_file()
     assert (case / "postProcessing/bed/snapshot.png").is_file()
+
+
+def test_the_tutorial_forcing_holds_a_packed_bed_at_rest(tmp_path):
+    """The tutorial's own particleProperties (surface forcing, the fully
+    covered rate at maxFractionGap 1e-3) with gas through the packed bed
+    below U_mf: the particles stay where the packing left them. A forcing
+    whose fully covered cells turn the solver's residual into loads shakes
+    such a bed apart within milliseconds (kinetic energy of order 1e-3 J);
+    this one keeps the packing's own residual motion, 2e-8 to 7e-8 J, and
+    settles on by 2 micrometres in the 0.06 s (measured)."""
+    case = small_bed(tmp_path / "vollmariBed", 0.06, schedule=((0, 0), (0.01, 0.4)))
+    shutil.copy(BED / "spheres/constant/particleProperties",
+                case / "constant/particleProperties")
+    bed.set_entry(case / "system/controlDict", "writeInterval", 0.06)
+    allrun(case, "-resolution", "4")
+    series = bed.bed_series(case)
+    late = series["time"] > 0.03
+    assert np.all(series["particles"] == series["particles"][0])
+    # 2e-7 J is a mean speed of 4 mm/s for these 0.021 kg
+    assert series["kineticEnergy"][late].max() < 2e-7
+    assert np.abs(series["zMean"] - series["zMean"][0]).max() < 1e-5
+    assert series["maxOverlap"].max() < 0.02
+    t, dp = bed.pressure_drop(case, 1.2)
+    held = dp[t > 0.03]
+    assert held.std() < 0.01 * held.mean()
 
 
 def test_small_bed_restart_continues_exactly(fluidised, tmp_path):

@@ -197,3 +197,17 @@ def test_packed_bed_laws_of_the_bed_summary():
     # Beetstra et al.: Delta P = 18 phi H mu U F/(d^2 (1 - phi)) with their F
     assert bed.beetstra_dp(u, h, e, d, rho, mu) == pytest.approx(
         18 * 0.52 * h * mu * u * r.beetstra(0.52, re) / (d * d * 0.48))
+
+
+def test_ergun_fluidisation_velocity_balances_the_weight():
+    """U_mf of a packing: Ergun's pressure drop there is the weight per area;
+    for the Vollmari spheres at the full bed's voidage (0.42) it is within
+    5 % of Wen and Yu's 1.29 m/s, at the loose voidage of a column 4 d wide
+    (0.48) a quarter above it."""
+    from superibm import bed
+    h, d, rho, mu, w = 0.0986, 7.2e-3, 1.2, 1.8e-5, 433.7
+    for e in (0.42, 0.48):
+        u = bed.ergun_umf(w, h, e, d, rho, mu)
+        assert bed.ergun(u, h, e, d, rho, mu) == pytest.approx(w, rel=1e-12)
+    assert bed.ergun_umf(w, h, 0.42, d, rho, mu) == pytest.approx(1.337, abs=1e-3)
+    assert bed.ergun_umf(w, 0.1102, 0.4804, d, rho, mu) == pytest.approx(1.651, abs=1e-3)

@@ -28,7 +28,7 @@ efficiency when --ranks is given. The result is core-hours per physical
 second, next to the paper's 192 threads x 1000 h per 10 s.
 
 Usage: python validation/benchmark_bed.py [--shape spheres] [--steps 40]
-           [--width 0.0288] [--resolution 4] [--velocity 0.4] [--ranks 2]
+           [--width 0.0288] [--resolution 5] [--velocity 0.4] [--ranks 2]
            [--max-speed 8]"""
 
 import argparse
@@ -66,7 +66,7 @@ def main():
     ap.add_argument("--shape", default="spheres", choices=["spheres", "cylinders"])
     ap.add_argument("--steps", type=int, default=40)
     ap.add_argument("--width", type=float, default=0.0288)
-    ap.add_argument("--resolution", type=float, default=4)
+    ap.add_argument("--resolution", type=float, default=5)
     ap.add_argument("--velocity", type=float, default=0.4)
     ap.add_argument("--rounds", type=int, default=2)
     ap.add_argument("--ranks", type=int, default=1)
@@ -103,6 +103,13 @@ def main():
         props = v / "constant/particleProperties"
         if name == "pimpleFoam":
             props.unlink()
+            # the particles' function objects need them; the pressure taps stay
+            functions = v / "system/controlDict"
+            text, n = re.subn(r"\n    (shapes|bed)\n    \{[^}]*\}\n", "\n",
+                              functions.read_text())
+            if n != 2:
+                raise RuntimeError(f"{functions}: expected the shapes and bed function objects")
+            functions.write_text(text)
         elif name == "moving":
             text = props.read_text()
             props.write_text(re.sub(r"remapTolerance\s+[0-9.eE+-]+;", "remapTolerance 0;",

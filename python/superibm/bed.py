@@ -160,6 +160,16 @@ def wen_yu_umf(d, rho_p, rho, mu, g=GRAVITY):
     return (math.sqrt(33.7 ** 2 + 0.0408 * ar) - 33.7) * mu / (rho * d)
 
 
+def ergun_umf(dp_weight, height, voidage, d, rho, mu, sphericity=1.0):
+    """The superficial velocity [m/s] at which Ergun's pressure drop over
+    the fixed bed (its own height and voidage) equals dp_weight [Pa], the
+    bed's weight per area: the minimum fluidisation velocity of this
+    packing, where Wen and Yu's correlation assumes a typical one."""
+    a = ergun(1.0, height, voidage, d, rho, 0.0, sphericity)     # the U^2 term
+    b = ergun(1.0, height, voidage, d, 0.0, mu, sphericity)      # the U term
+    return (-b + math.sqrt(b * b + 4 * a * dp_weight)) / (2 * a)
+
+
 def fluidisation_velocity(levels, plateau, n_fixed=3):
     """U_mf where the straight line through the origin fitted to the lowest
     n_fixed levels' Delta P meets the plateau (the usual graphical reading);

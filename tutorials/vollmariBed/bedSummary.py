@@ -241,6 +241,12 @@ def main(case):
             u_mf = bed.fluidisation_velocity(fixed, top[3])
             rows.append(bed.summary_row(name, "U_mf [m/s] vs Wen-Yu", u_mf, u_mf_ref,
                                         UMF_TOL))
+            # Wen and Yu assume a typical packing; Ergun's balance of the
+            # net weight takes this bed's own height and voidage
+            rows.append(bed.summary_row(
+                name, "U_mf [m/s] vs Ergun at the packed voidage", u_mf,
+                bed.ergun_umf(net_weight, height, voidage, d_eq, RHO_F, MU, sphericity),
+                UMF_TOL))
     # Heights and orientations over the second half of the last completed window
     if levels:
         u, t0, t1 = levels[-1][:3]
