@@ -104,12 +104,7 @@ def main():
         if name == "pimpleFoam":
             props.unlink()
             # the particles' function objects need them; the pressure taps stay
-            functions = v / "system/controlDict"
-            text, n = re.subn(r"\n    (shapes|bed)\n    \{[^}]*\}\n", "\n",
-                              functions.read_text())
-            if n != 2:
-                raise RuntimeError(f"{functions}: expected the shapes and bed function objects")
-            functions.write_text(text)
+            cases.remove_functions(v, "shapes", "bed")
         elif name == "moving":
             text = props.read_text()
             props.write_text(re.sub(r"remapTolerance\s+[0-9.eE+-]+;", "remapTolerance 0;",
