@@ -40,9 +40,9 @@ def small_bed(dest, end_time, schedule=((0, 0), (0.05, U_GAS))):
     return case
 
 
-def allrun(case, *args):
+def allrun(case, *args, resolution=RESOLUTION):
     res = subprocess.run(["./Allrun", "-width", str(WIDTH), "-resolution",
-                          str(RESOLUTION), *args], cwd=case, env=cases.foam_env(),
+                          str(resolution), *args], cwd=case, env=cases.foam_env(),
                          capture_output=True, text=True, stdin=subprocess.DEVNULL)
     logs = "".join(p.read_text()[-3000:] for p in case.glob("log.*"))
     assert res.returncode == 0, res.stdout + res.stderr + logs
@@ -99,7 +99,7 @@ def test_the_tutorial_forcing_holds_a_packed_bed_at_rest(tmp_path):
     shutil.copy(BED / "spheres/constant/particleProperties",
                 case / "constant/particleProperties")
     bed.set_entry(case / "system/controlDict", "writeInterval", 0.06)
-    allrun(case, "-resolution", "4")
+    allrun(case, resolution=4)
     series = bed.bed_series(case)
     late = series["time"] > 0.03
     assert np.all(series["particles"] == series["particles"][0])
