@@ -58,7 +58,7 @@ particles
         if m:
             out.setdefault(m[1], {})[int(m[2])] = [float(v) for v in m[3].split()]
             continue
-        m = re.match(r"^(coveredTotal|maxVolumeFraction|maxShareSum|sharedCells|restForce|restTorque|balance) (\S+)$", line)
+        m = re.match(r"^(coveredTotal|maxVolumeFraction|maxShareSum|sharedCells|restForce|restTorque|balance|keptSearchMismatch) (\S+)$", line)
         if m:
             out[m[1]] = float(m[2])
     nu = float(re.search(r"\bnu\s+(?:\[[^]]*\]\s*)?([0-9.eE+-]+);",
@@ -134,3 +134,13 @@ def test_two_ranks_give_the_serial_coverage_and_loads(name, request, tmp_path):
     for i in range(3):
         assert par["stillForce"][i] == pytest.approx(serial["stillForce"][i], rel=1e-9, abs=1e-9)
     assert par["balance"] < 1e-12
+
+
+@pytest.mark.parametrize("name", ["fraction", "surface"])
+def test_kept_search_maps_as_a_fresh_one(name, request):
+    """A particle mapped along a path of quarter-cell steps with the cells
+    kept near it (searched again once it moves out of them, three cells
+    along the path) covers exactly the cells, with exactly the fractions,
+    of a fresh map at its last pose."""
+    out, _ = request.getfixturevalue(name)
+    assert out["keptSearchMismatch"] == 0

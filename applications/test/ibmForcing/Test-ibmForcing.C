@@ -26,7 +26,11 @@ Description
       the particles (all translating at the velocity of particle 0);
     - stillForce <i>: the load on particle i in still fluid;
     - balance: |sum of the loads + rho_f sum ibmForce V| over the largest
-      load (the forcing's momentum balance).
+      load (the forcing's momentum balance);
+    - keptSearchMismatch: after every particle moved in twelve steps of a
+      quarter cell, each mapped with the cells particleCellMap kept near
+      it, the number of covered cells and fractions that differ from a
+      fresh map's at the last pose.
 
     Usage: Test-ibmForcing [-case dir]
 
@@ -128,6 +132,47 @@ void reportRates
 } // End anonymous namespace
 
 
+//- Move every particle in steps of a quarter cell, mapping it with cellMap
+//  at each (its kept cells reused, or searched again once it left them);
+//  the covered cells and fractions at the last pose that differ from a
+//  fresh map's
+label keptSearchMismatch
+(
+    const fvMesh& mesh,
+    const dictionary& props,
+    const particleCellMap& cellMap,
+    superDEM::DemSolver& dem
+)
+{
+    const particleCellMap fresh(mesh, props.subOrEmptyDict("volumeFraction"));
+    superDEM::ParticleState& ps = dem.system().particles();
+    const scalar h = Foam::cbrt(gAverage(mesh.V()));
+    const Eigen::Vector3d step(0.25*h*Eigen::Vector3d(1, 0.7, 0.4).normalized());
+    label mismatch = 0;
+    DynamicList<label> cells, freshCells;
+    DynamicList<scalar> fractions, freshFractions;
+    for (label i = 0; i < label(ps.size()); ++i)
+    {
+        const superDEM::Superquadric& shape = dem.system().particleShape(i);
+        const Eigen::Matrix3d R(ps.orientation[i].toRotationMatrix());
+        Eigen::Vector3d X(ps.position[i]);
+        for (label k = 0; k < 12; ++k)
+        {
+            X += step;
+            cellMap.covered(i, shape, X, R, cells, fractions);
+        }
+        fresh.covered(i, shape, X, R, freshCells, freshFractions);
+        mismatch += mag(cells.size() - freshCells.size());
+        for (label k = 0; k < min(cells.size(), freshCells.size()); ++k)
+        {
+            mismatch +=
+                cells[k] != freshCells[k] || fractions[k] != freshFractions[k];
+        }
+    }
+    return mismatch;
+}
+
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 int main(int argc, char *argv[])
@@ -149,14 +194,7 @@ int main(int argc, char *argv[])
     autoPtr<ibmForcing> forcing =
         ibmForcing::New(props, mesh, names, dem, coverage, 1e-6);
     superDEM::ParticleState& ps = dem.system().particles();
-    for (label i = 0; i < n; ++i)
-    {
-        forcing->map
-        (
-            i, cellMap, dem.system().particleShape(i), ps.position[i],
-            ps.orientation[i].toRotationMatrix()
-        );
-    }
+    forcing->map(identity(n), cellMap, ps.position, ps.orientation);
 
     reportCoverage(mesh, coverage, n);
     reportRates(mesh, forcing(), dem, n);
@@ -201,6 +239,10 @@ int main(int argc, char *argv[])
     const vector fieldLoad(gSum(f.primitiveField()*mesh.V()));
     Info<< "balance "
         << mag(total + rhoFluid*fieldLoad)/max(largest(force), VSMALL) << nl;
+
+    Info<< "keptSearchMismatch "
+        << returnReduce(keptSearchMismatch(mesh, props, cellMap, dem), sumOp<label>())
+        << nl;
 
     Info<< "End" << endl;
     return 0;

@@ -44,6 +44,7 @@ void Foam::immersedBoundary::mapParticles(const bool movingOnly)
 {
     const superDEM::ParticleState& ps = dem_.system().particles();
 
+    DynamicList<label> moved(names_.size());
     forAll(names_, i)
     {
         if
@@ -66,8 +67,9 @@ void Foam::immersedBoundary::mapParticles(const bool movingOnly)
         const superDEM::Superquadric& shape = dem_.system().particleShape(i);
         const Eigen::Matrix3d R(mappedOrientation_[i].toRotationMatrix());
         coverage_->map(i, cellMap_(), shape, mappedPosition_[i], R);
-        forcing_->map(i, cellMap_(), shape, mappedPosition_[i], R);
+        moved.append(i);
     }
+    forcing_->map(moved, cellMap_(), mappedPosition_, mappedOrientation_);
     coverage_->sum();
 }
 

@@ -11,7 +11,6 @@ License
 #include "treeDataCell.H"
 #include "Random.H"
 #include "eigenConversion.H"
-#include "Map.H"
 #include "volFields.H"
 #include "surfaceFields.H"
 
@@ -85,6 +84,10 @@ Foam::particleCellMap::particleCellMap
         levelSetTypeNames_.getOrDefault("levelSet", dict, levelSetType::radial)
     ),
     cellRadius_(mesh.nCells(), Zero),
+    fullFraction_(mesh.nCells(), Zero),
+    near_(),
+    cellStamp_(mesh.nCells(), 0),
+    cellValue_(mesh.nCells(), 0),
     pointStamp_(mesh.nPoints(), 0),
     pointValue_(mesh.nPoints(), 0),
     faceStamp_(mesh.nFaces(), 0),
@@ -101,6 +104,14 @@ Foam::particleCellMap::particleCellMap
             r2 = max(r2, magSqr(points[pointi] - C[celli]));
         }
         cellRadius_[celli] = std::sqrt(r2);
+        fullFraction_[celli] = sumOverTets
+        (
+            celli,
+            [](const Eigen::Vector3d x[4], label, label, label)
+            {
+                return superDEM::detail::tetVolume(x[0], x[1], x[2], x[3]);
+            }
+        );
     }
     controls_.maxDepth = dict.lookupOrDefault<label>("maxDepth", 2);
     controls_.refineBand = dict.lookupOrDefault<scalar>("refineBand", 1.0);
@@ -200,14 +211,7 @@ Foam::scalar Foam::particleCellMap::coveredCellFraction(const label celli) const
 {
     // What cellFraction gives a cell all of whose tetrahedra are inside: the
     // sum of their volumes, in the same order to the last bit
-    return sumOverTets
-    (
-        celli,
-        [](const Eigen::Vector3d x[4], label, label, label)
-        {
-            return superDEM::detail::tetVolume(x[0], x[1], x[2], x[3]);
-        }
-    );
+    return fullFraction_[celli];
 }
 
 
@@ -219,30 +223,101 @@ void Foam::particleCellMap::nextStamp() const
         // no cached value may look current
         pointStamp_ = 0;
         faceStamp_ = 0;
+        cellStamp_ = 0;
         stamp_ = 0;
     }
     ++stamp_;
 }
 
 
-Foam::labelList Foam::particleCellMap::cellsNear
+void Foam::particleCellMap::collectCells
+(
+    const label nodei,
+    const treeBoundBox& box,
+    DynamicList<label>& cells
+) const
+{
+    using tree = indexedOctree<treeDataCell>;
+    const tree::node& nod = cellTree_.nodes()[nodei];
+    for (direction octant = 0; octant < nod.subNodes_.size(); ++octant)
+    {
+        const labelBits index = nod.subNodes_[octant];
+        if (tree::isNode(index))
+        {
+            const label subi = tree::getNode(index);
+            if (cellTree_.nodes()[subi].bb_.overlaps(box))
+            {
+                collectCells(subi, box, cells);
+            }
+        }
+        else if (tree::isContent(index) && nod.bb_.subBbox(octant).overlaps(box))
+        {
+            for (const label celli : cellTree_.contents()[tree::getContent(index)])
+            {
+                // A cell sits in several leaves: stamped once it is listed
+                if
+                (
+                    cellStamp_[celli] != stamp_
+                 && cellTree_.shapes().overlaps(celli, box)
+                )
+                {
+                    cellStamp_[celli] = stamp_;
+                    cells.append(celli);
+                }
+            }
+        }
+    }
+}
+
+
+Foam::labelList Foam::particleCellMap::cellsInCube
 (
     const Eigen::Vector3d& X,
     const scalar r
 ) const
 {
     const point centre(X(0), X(1), X(2));
-    const treeBoundBox bb(centre - vector::uniform(r), centre + vector::uniform(r));
-    if (!bb.overlaps(cellTree_.bb()))
+    const treeBoundBox box(centre - vector::uniform(r), centre + vector::uniform(r));
+    DynamicList<label> cells;
+    if (cellTree_.nodes().size() && box.overlaps(cellTree_.bb()))
     {
-        return labelList();
+        nextStamp();
+        collectCells(0, box, cells);
     }
-    return cellTree_.findBox(bb);
+    labelList sorted;
+    sorted.transfer(cells);
+    Foam::sort(sorted);
+    return sorted;
+}
+
+
+const Foam::labelList& Foam::particleCellMap::cellsNear
+(
+    const label i,
+    const Eigen::Vector3d& X,
+    const scalar r
+) const
+{
+    if (near_.size() <= i)
+    {
+        near_.resize(i + 1);
+    }
+    // The cube of half-width r round X lies in the kept one while the
+    // largest coordinate shift plus r stays within the kept half-width
+    nearCells& near = near_[i];
+    if (near.radius < 0 || (X - near.centre).cwiseAbs().maxCoeff() + r > near.radius)
+    {
+        near.centre = X;
+        near.radius = 1.1*r;
+        near.cells = cellsInCube(X, near.radius);
+    }
+    return near.cells;
 }
 
 
 void Foam::particleCellMap::covered
 (
+    const label i,
     const superDEM::Superquadric& shape,
     const Eigen::Vector3d& X,
     const Eigen::Matrix3d& R,
@@ -250,14 +325,13 @@ void Foam::particleCellMap::covered
     DynamicList<scalar>& fractions
 ) const
 {
-    nextStamp();
     if (levelSet_ == levelSetType::harmonic)
     {
-        coveredBy(shape, X, R, placedHarmonicLevelSet{shape, X, R}, cells, fractions);
+        coveredBy(i, shape, X, R, placedHarmonicLevelSet{shape, X, R}, cells, fractions);
     }
     else
     {
-        coveredBy(shape, X, R, placedRadialLevelSet{shape, X, R}, cells, fractions);
+        coveredBy(i, shape, X, R, placedRadialLevelSet{shape, X, R}, cells, fractions);
     }
 }
 
@@ -265,6 +339,7 @@ void Foam::particleCellMap::covered
 template<class LevelSet>
 void Foam::particleCellMap::coveredBy
 (
+    const label i,
     const superDEM::Superquadric& shape,
     const Eigen::Vector3d& X,
     const Eigen::Matrix3d& R,
@@ -289,7 +364,10 @@ void Foam::particleCellMap::coveredBy
     const scalar rIn = shape.inscribedRadius();
     const bool shell = !shape.isSphere() && rIn > 0;
     const point centre(X(0), X(1), X(2));
-    for (const label celli : cellsNear(X, rOut))
+    const labelList& near = cellsNear(i, X, rOut);
+    // A new pose for the level set values cached by cellFraction
+    nextStamp();
+    for (const label celli : near)
     {
         const scalar dc = mag(C[celli] - centre);
         const scalar rc = cellRadius_[celli];
@@ -332,6 +410,7 @@ void Foam::particleCellMap::coveredBy
 
 void Foam::particleCellMap::surfaceCells
 (
+    const label i,
     const superDEM::Superquadric& shape,
     const Eigen::Vector3d& X,
     const Eigen::Matrix3d& R,
@@ -349,14 +428,23 @@ void Foam::particleCellMap::surfaceCells
         return shape.surfaceDistance(R.transpose()*(toEigen(x) - X));
     };
 
-    const labelList candidates(cellsNear(X, shape.boundingRadius() + margin));
-
-    // Signed distances of the candidates' centres; cells outside the box
-    // are farther than margin from the surface and count as outside
-    Map<scalar> d(2*candidates.size());
-    for (const label celli : candidates)
+    // The candidates: cells that may reach within margin of the bounding
+    // sphere, stamped, with the signed distances of their centres. Cells
+    // farther are farther than margin from the surface and count as
+    // outside.
+    const scalar reach = shape.boundingRadius() + margin;
+    const labelList& near = cellsNear(i, X, reach);
+    nextStamp();
+    DynamicList<label> candidates(near.size());
+    const point centre(X(0), X(1), X(2));
+    for (const label celli : near)
     {
-        d.insert(celli, distance(C[celli]));
+        if (mag(C[celli] - centre) - cellRadius_[celli] < reach)
+        {
+            cellStamp_[celli] = stamp_;
+            cellValue_[celli] = distance(C[celli]);
+            candidates.append(celli);
+        }
     }
 
     const labelUList& own = mesh_.owner();
@@ -369,7 +457,7 @@ void Foam::particleCellMap::surfaceCells
 
     for (const label celli : candidates)
     {
-        const scalar dc = d[celli];
+        const scalar dc = cellValue_[celli];
         if (dc <= 0)
         {
             cells.append(celli);
@@ -383,10 +471,9 @@ void Foam::particleCellMap::surfaceCells
             if (mesh_.isInternalFace(facei))
             {
                 const label other = own[facei] == celli ? nei[facei] : own[facei];
-                const auto iter = d.cfind(other);
-                if (iter.found())
+                if (cellStamp_[other] == stamp_)
                 {
-                    dn = iter.val();
+                    dn = cellValue_[other];
                 }
                 coeff = magSf[facei]*deltaCoeffs[facei];
             }

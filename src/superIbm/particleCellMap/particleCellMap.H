@@ -15,9 +15,12 @@ Description
     (cell centre, face centre, two consecutive face points) and each is
     intersected with the particle by superDEM::tetCoveredVolume on the
     shape's radial level set. Only cells whose bounding box meets the
-    particle's bounding sphere are examined, found through the mesh's cell
-    octree (built once), so the cost is that of the cells near the particle,
-    never of the whole mesh.
+    particle's bounding sphere are examined, so the cost is that of the
+    cells near the particle, never of the whole mesh. They are found through
+    the mesh's cell octree (built once) in a cube a tenth wider than asked,
+    which is kept for each particle and searched again only once the
+    particle has moved out of it: a particle of a bed moves a small part of
+    a cell per step.
 
 Usage
     In constant/particleProperties (optional):
@@ -79,6 +82,16 @@ public:
 
 private:
 
+    //- The cells whose bounding box meets the cube of half-width radius
+    //  round centre, in ascending order (radius < 0: none searched yet)
+    struct nearCells
+    {
+        Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+        scalar radius = -1;
+        labelList cells;
+    };
+
+
     // Private Member Functions
 
         //- The octree's box: the mesh's, extended slightly (as meshSearch)
@@ -104,6 +117,18 @@ private:
         //- Largest distance of each cell's points from its centre [m]
         scalarField cellRadius_;
 
+        //- The covered fraction of each cell wholly inside a body, as
+        //  cellFraction gives it
+        scalarField fullFraction_;
+
+        //- The cells near each particle, kept between its mappings
+        mutable List<nearCells> near_;
+
+        //- Cells in the current search (cellStamp_ == stamp_) and, for
+        //  surfaceCells, the signed distances of their centres
+        mutable labelList cellStamp_;
+        mutable scalarField cellValue_;
+
         //- Level set values of mesh points and face centres, valid where
         //  their stamp is the current mapping's (one particle's pose)
         mutable labelList pointStamp_;
@@ -115,8 +140,30 @@ private:
 
     // Private Member Functions
 
-        //- Cells whose bounding box meets the cube of half-width r round X
-        labelList cellsNear(const Eigen::Vector3d& X, const scalar r) const;
+        //- Add the cells of octree node nodei whose bounding boxes meet box
+        //  and are not yet stamped, stamping them
+        void collectCells
+        (
+            const label nodei,
+            const treeBoundBox& box,
+            DynamicList<label>& cells
+        ) const;
+
+        //- Cells whose bounding box meets the cube of half-width r round
+        //  X, in ascending order. Walks the octree itself: its findBox
+        //  allocates and lists a hash table of a hundredth of the mesh's
+        //  cells on every call.
+        labelList cellsInCube(const Eigen::Vector3d& X, const scalar r) const;
+
+        //- A superset of cellsInCube(X, r), in ascending order: particle
+        //  i's kept cells, searched again (a tenth wider) if the cube has
+        //  left them
+        const labelList& cellsNear
+        (
+            const label i,
+            const Eigen::Vector3d& X,
+            const scalar r
+        ) const;
 
         //- Start a new pose: the cached level set values become stale
         void nextStamp() const;
@@ -133,13 +180,14 @@ private:
         scalar cellFraction(const label celli, const LevelSet& phi) const;
 
         //- The covered fraction of a cell that lies wholly inside a body,
-        //  as cellFraction gives it
+        //  as cellFraction gives it (fullFraction_)
         scalar coveredCellFraction(const label celli) const;
 
         //- covered() for a placed level set
         template<class LevelSet>
         void coveredBy
         (
+            const label i,
             const superDEM::Superquadric& shape,
             const Eigen::Vector3d& X,
             const Eigen::Matrix3d& R,
@@ -159,10 +207,13 @@ public:
 
     // Member Functions
 
-        //- Cells covered by the shape at position X with rotation R
-        //  (body -> world) and their covered volume fractions (0, 1].
+        //- Cells covered by particle i's shape at position X with
+        //  rotation R (body -> world) and their covered volume fractions
+        //  (0, 1], in ascending order of the cells. The index i only
+        //  names the particle's kept search (cellsNear).
         void covered
         (
+            const label i,
             const superDEM::Superquadric& shape,
             const Eigen::Vector3d& X,
             const Eigen::Matrix3d& R,
@@ -185,6 +236,7 @@ public:
         //  bounding sphere (at least the size of a cell near the surface).
         void surfaceCells
         (
+            const label i,
             const superDEM::Superquadric& shape,
             const Eigen::Vector3d& X,
             const Eigen::Matrix3d& R,

@@ -46,7 +46,7 @@ void Foam::particleCoverage::map
     const Eigen::Matrix3d& R
 )
 {
-    cellMap.covered(shape, X, R, cells_[i], fractions_[i]);
+    cellMap.covered(i, shape, X, R, cells_[i], fractions_[i]);
 }
 
 

@@ -135,18 +135,30 @@ Foam::ibmForcing::ibmForcing
 
 void Foam::ibmForcing::map
 (
-    const label i,
+    const labelUList& moved,
     const particleCellMap& cellMap,
-    const superDEM::Superquadric& shape,
-    const Eigen::Vector3d& X,
-    const Eigen::Matrix3d& R
+    const superDEM::Vector3dList& positions,
+    const superDEM::QuaternionList& orientations
 )
 {
-    for (const label c : cells_[i])
+    vectorField& f = force_.primitiveFieldRef();
+    for (const label i : moved)
     {
-        force_.primitiveFieldRef()[c] = Zero;
+        for (const label c : cells_[i])
+        {
+            f[c] = Zero;
+        }
     }
-    mapCells(i, cellMap, shape, X, R);
+    startMapping(moved);
+    for (const label i : moved)
+    {
+        mapCells
+        (
+            i, cellMap, dem_.system().particleShape(i), positions[i],
+            orientations[i].toRotationMatrix()
+        );
+    }
+    finishMapping(moved);
 }
 
 

@@ -124,6 +124,16 @@ protected:
             const Eigen::Matrix3d& R
         ) = 0;
 
+        //- Before the particles `moved` are mapped (every processor calls
+        //  it with the same list): what mapCells needs of all of them,
+        //  e.g. reduced over the processors at once (default: nothing)
+        virtual void startMapping(const labelUList& moved)
+        {}
+
+        //- After the particles `moved` were mapped (default: nothing)
+        virtual void finishMapping(const labelUList& moved)
+        {}
+
         //- Smallest 1 - eps of cell c: maxFractionGap, or at least
         //  wallPatchGap in a cell on a wall patch. A body touching the
         //  wall with a flat face covers such cells fully and its rigid
@@ -211,15 +221,16 @@ public:
 
     // Member Functions
 
-        //- Particle i was mapped again (coverage_ holds its new cells):
-        //  its forcing cells afresh, its old forcing removed from ibmForce
+        //- The particles `moved` were mapped again at the poses
+        //  (positions, orientations) and coverage_ holds their new cells:
+        //  their forcing cells afresh, their old forcing removed from
+        //  ibmForce. Every processor passes the same list.
         void map
         (
-            const label i,
+            const labelUList& moved,
             const particleCellMap& cellMap,
-            const superDEM::Superquadric& shape,
-            const Eigen::Vector3d& X,
-            const Eigen::Matrix3d& R
+            const superDEM::Vector3dList& positions,
+            const superDEM::QuaternionList& orientations
         );
 
         //- Forcing coefficient kappa of particle i in its k-th forcing

@@ -29,20 +29,8 @@ void Foam::surfaceForcing::mapCells
     const Eigen::Matrix3d& R
 )
 {
-    const scalarField& V = mesh_.V();
-
-    // Search one layer of cells beyond the bounding sphere: the cells next
-    // to the inside ones are about as large as the covered cells. The
-    // largest over all processors, so that a processor holding only such a
-    // neighbour (no covered cell) still finds it.
-    scalar margin = 0;
-    for (const label c : coverage_.cells(i))
-    {
-        margin = max(margin, 2*Foam::cbrt(V[c]));
-    }
-    reduce(margin, maxOp<scalar>());
     DynamicList<scalar> weights;
-    cellMap.surfaceCells(shape, X, R, margin, cells_[i], weights);
+    cellMap.surfaceCells(i, shape, X, R, margin_[i], cells_[i], weights);
 
     // Inside cells hold U_p (the fully covered rate); a cell outside gets
     // the rate nu w, which grows without bound as its centre nears the
@@ -77,12 +65,51 @@ void Foam::surfaceForcing::mapCells
             insideOf_[c] = i;
         }
     }
-    if (returnReduce(insideCells_[i].size(), sumOp<label>()) == 0)
+}
+
+
+void Foam::surfaceForcing::startMapping(const labelUList& moved)
+{
+    // Search one layer of cells beyond the bounding sphere: the cells next
+    // to the inside ones are about as large as the covered cells. The
+    // largest over all processors, so that a processor holding only such a
+    // neighbour (no covered cell) still finds it.
+    const scalarField& V = mesh_.V();
+    scalarList margin(moved.size(), Zero);
+    forAll(moved, k)
     {
-        WarningInFunction
-            << "particle " << names_[i] << ": no cell centre lies inside,"
-            << " so the surface forcing does not see it; refine the mesh or use"
-            << " forcing { method fraction; }" << endl;
+        for (const label c : coverage_.cells(moved[k]))
+        {
+            margin[k] = max(margin[k], 2*Foam::cbrt(V[c]));
+        }
+    }
+    Pstream::listCombineGather(margin, maxEqOp<scalar>());
+    Pstream::listCombineScatter(margin);
+    forAll(moved, k)
+    {
+        margin_[moved[k]] = margin[k];
+    }
+}
+
+
+void Foam::surfaceForcing::finishMapping(const labelUList& moved)
+{
+    labelList nInside(moved.size());
+    forAll(moved, k)
+    {
+        nInside[k] = insideCells_[moved[k]].size();
+    }
+    Pstream::listCombineGather(nInside, plusEqOp<label>());
+    Pstream::listCombineScatter(nInside);
+    forAll(moved, k)
+    {
+        if (nInside[k] == 0)
+        {
+            WarningInFunction
+                << "particle " << names_[moved[k]] << ": no cell centre lies"
+                << " inside, so the surface forcing does not see it; refine"
+                << " the mesh or use forcing { method fraction; }" << endl;
+        }
     }
 }
 
@@ -103,7 +130,8 @@ Foam::surfaceForcing::surfaceForcing
     rates_(names.size()),
     sharpFlux_(dict.getOrDefault<bool>("sharpFlux", false)),
     insideCells_(names.size()),
-    insideOf_(sharpFlux_ ? mesh.nCells() : 0, -1)
+    insideOf_(sharpFlux_ ? mesh.nCells() : 0, -1),
+    margin_(names.size(), Zero)
 {
     const bool viscous = viscousScale(dict);
     readViscousRate(dict, viscous);

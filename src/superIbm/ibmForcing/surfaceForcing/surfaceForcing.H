@@ -72,6 +72,9 @@ class surfaceForcing
         //  (sharpFlux only)
         labelList insideOf_;
 
+        //- Width searched beyond each particle's bounding sphere [m]
+        scalarList margin_;
+
 
 protected:
 
@@ -86,6 +89,13 @@ protected:
             const Eigen::Vector3d& X,
             const Eigen::Matrix3d& R
         );
+
+        //- The margins of the particles `moved`, in one reduction
+        virtual void startMapping(const labelUList& moved);
+
+        //- Warn of a particle that holds no cell centre on any
+        //  processor, in one reduction
+        virtual void finishMapping(const labelUList& moved);
 
 
 public:

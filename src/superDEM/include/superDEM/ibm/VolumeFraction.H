@@ -123,6 +123,15 @@ double coveredVolume
     int depth, const VolumeFractionControls& ctrl
 )
 {
+    if (depth >= ctrl.maxDepth)
+    {
+        // A leaf: phi linear. The same value as the test below would give
+        // a tetrahedron far from the surface (fraction exactly 1 or 0), so
+        // its edges need not be measured.
+        const double fraction = linearTetNegativeFraction(phi);
+        return fraction > 0 ? tetVolume(x[0], x[1], x[2], x[3])*fraction : 0.0;
+    }
+
     double minAbs = std::abs(phi[0]);
     bool allNeg = true, allPos = true;
     for (int i = 0; i < 4; ++i)
@@ -146,10 +155,6 @@ double coveredVolume
     if ((allNeg || allPos) && minAbs > ctrl.refineBand*h)
     {
         return allNeg ? V : 0.0;
-    }
-    if (depth >= ctrl.maxDepth)
-    {
-        return V*linearTetNegativeFraction(phi);
     }
 
     // Eight-fold split by edge midpoints: four corner tetrahedra and the
