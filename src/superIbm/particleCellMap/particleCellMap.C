@@ -431,21 +431,39 @@ void Foam::particleCellMap::surfaceCells
     // The candidates: cells that may reach within margin of the bounding
     // sphere, stamped, with the signed distances of their centres. Cells
     // farther are farther than margin from the surface and count as
-    // outside.
+    // outside. A centre well within the inscribed sphere or beyond the
+    // bounding sphere is known to be inside or outside from its distance
+    // to X and holds -VGREAT or VGREAT until a weight needs its signed
+    // distance, which for a superquadric costs two evaluations of the
+    // shape: most candidates lie beyond the bounding sphere.
     const scalar reach = shape.boundingRadius() + margin;
+    const scalar rInside = 0.999*shape.inscribedRadius();
+    const scalar rOutside = 1.001*shape.boundingRadius();
     const labelList& near = cellsNear(i, X, reach);
     nextStamp();
     DynamicList<label> candidates(near.size());
     const point centre(X(0), X(1), X(2));
     for (const label celli : near)
     {
-        if (mag(C[celli] - centre) - cellRadius_[celli] < reach)
+        const scalar r = mag(C[celli] - centre);
+        if (r - cellRadius_[celli] < reach)
         {
             cellStamp_[celli] = stamp_;
-            cellValue_[celli] = distance(C[celli]);
+            cellValue_[celli] =
+                r < rInside ? -VGREAT
+              : r > rOutside ? VGREAT
+              : distance(C[celli]);
             candidates.append(celli);
         }
     }
+    const auto signedDistance = [&](const label celli)
+    {
+        if (mag(cellValue_[celli]) == VGREAT)
+        {
+            cellValue_[celli] = distance(C[celli]);
+        }
+        return cellValue_[celli];
+    };
 
     const labelUList& own = mesh_.owner();
     const labelUList& nei = mesh_.neighbour();
@@ -457,8 +475,7 @@ void Foam::particleCellMap::surfaceCells
 
     for (const label celli : candidates)
     {
-        const scalar dc = cellValue_[celli];
-        if (dc <= 0)
+        if (cellValue_[celli] <= 0)
         {
             cells.append(celli);
             weights.append(-1);
@@ -471,9 +488,9 @@ void Foam::particleCellMap::surfaceCells
             if (mesh_.isInternalFace(facei))
             {
                 const label other = own[facei] == celli ? nei[facei] : own[facei];
-                if (cellStamp_[other] == stamp_)
+                if (cellStamp_[other] == stamp_ && cellValue_[other] < 0)
                 {
-                    dn = cellValue_[other];
+                    dn = signedDistance(other);
                 }
                 coeff = magSf[facei]*deltaCoeffs[facei];
             }
@@ -497,7 +514,7 @@ void Foam::particleCellMap::surfaceCells
             }
             if (dn < 0)
             {
-                w += coeff*(-dn)/dc;
+                w += coeff*(-dn)/signedDistance(celli);
             }
         }
         if (w > 0)

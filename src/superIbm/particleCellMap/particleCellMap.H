@@ -125,7 +125,8 @@ private:
         mutable List<nearCells> near_;
 
         //- Cells in the current search (cellStamp_ == stamp_) and, for
-        //  surfaceCells, the signed distances of their centres
+        //  surfaceCells, the signed distances of their centres (-VGREAT or
+        //  VGREAT: inside or outside, not yet computed)
         mutable labelList cellStamp_;
         mutable scalarField cellValue_;
 
