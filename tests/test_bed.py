@@ -154,6 +154,9 @@ def test_small_bed_two_ranks_match_serial(fluidised, tmp_path):
         bed.set_entry(control, "endTime", 0.02)
         bed.set_entry(control, "writeInterval", 0.02)
         if procs:
+            # scotch, not the tutorial's columns: its cut is the one a user
+            # gets by default, and the particles cross it too
+            cases.set_entry(case / "system/decomposeParDict", "method", "scotch")
             cases.run(case, "decomposePar", "-force")
             cases.run(case, "superIbmFoam", parallel=procs)
             cases.run(case, "reconstructPar", "-latestTime")

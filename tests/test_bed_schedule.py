@@ -42,3 +42,15 @@ def test_window_means_of_a_run_that_ended_within_half_a_step():
     assert abs(rows[2][3] - (3.0 + 0.1 * np.mean(second_half > 0.4))) < 1e-12
     short = t[:-1]                                    # 1.4 steps before the end
     assert [r[0] for r in bed.window_means(short, y[:-1], windows, 0.45)] == [0.2, 0.4]
+
+
+def test_ranks_split_the_column_into_near_square_columns(tmp_path):
+    """N ranks become nx x ny vertical columns with nx ny = N, nx/ny as
+    near 1 as N's factors allow and no cut across the height."""
+    assert [bed.column_split(n) for n in (1, 2, 4, 6, 7, 192)] == [
+        (1, 1), (2, 1), (2, 2), (3, 2), (7, 1), (16, 12)]
+    case = bed.copy_case(tmp_path / "vollmariBed")
+    bed.set_ranks(case, 6)
+    text = (case / "system/decomposeParDict").read_text()
+    assert "numberOfSubdomains 6;" in text
+    assert "n (3 2 1);" in " ".join(text.split())

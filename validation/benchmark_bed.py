@@ -12,11 +12,11 @@ number of steps at a fixed deltaT with the gas at --velocity:
 It prints the CPU seconds per step (after the first), the ratios to pimpleFoam, the
 split of the coupled step from superIbmFoam's log and the cost per
 cell-step and per particle-step. With --ranks 2 each solver also runs on
-two ranks (scotch): the speed-up is the serial CPU time per step over the
-parallel run's (the first rank's; Open MPI waits busily, so on otherwise
-idle cores its CPU time is its wall-clock time, which the log gives only in
-whole seconds), and the parallel efficiency speed-up/ranks. The machine
-must be otherwise idle for these numbers.
+two ranks (the tutorial's vertical columns): the speed-up is the serial CPU
+time per step over the parallel run's (the first rank's; Open MPI waits
+busily, so on otherwise idle cores its CPU time is its wall-clock time,
+which the log gives only in whole seconds), and the parallel efficiency
+speed-up/ranks. The machine must be otherwise idle for these numbers.
 
 Finally it extrapolates to the paper's bed (0.11 m square, 0.4 m column,
 D/dx 9.4 for spheres, 8 for cylinders, 3544 spheres or 4167 cylinders): the
@@ -48,7 +48,7 @@ def per_step(case, app, ranks=1):
     """CPU seconds per step (of the first rank) after the first (start-up
     and the first mapping left out), from the solver's ExecutionTime lines."""
     if ranks > 1:
-        cases.set_entry(case / "system/decomposeParDict", "numberOfSubdomains", ranks)
+        bed.set_ranks(case, ranks)
         cases.run(case, "decomposePar", "-force")
     log = cases.run(case, app, log=f"log.{app}", parallel=ranks if ranks > 1 else 0)
     cpu = [float(m) for m in re.findall(r"ExecutionTime = ([0-9.eE+-]+) s",

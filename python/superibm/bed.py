@@ -312,3 +312,20 @@ def set_entry(path, key, value):
     if n != 1:
         raise KeyError(f"{path}: no one-line top-level entry {key}")
     path.write_text(text)
+
+
+def column_split(ranks):
+    """(nx, ny) with nx * ny = ranks, as near square as the factors allow:
+    the bed's decomposition into vertical columns."""
+    ny = max(k for k in range(1, int(ranks ** 0.5) + 1) if ranks % k == 0)
+    return ranks // ny, ny
+
+
+def set_ranks(case, ranks):
+    """Decompose the bed case into `ranks` vertical columns (simple, n
+    (nx ny 1)): every rank holds a share of the bed at every height, where
+    a split across the height would leave the particles on the lowest ranks."""
+    nx, ny = column_split(ranks)
+    path = Path(case) / "system/decomposeParDict"
+    set_entry(path, "numberOfSubdomains", ranks)
+    set_entry(path, "simpleCoeffs", f"{{ n ({nx} {ny} 1); delta 0.001; }}")
