@@ -497,7 +497,8 @@ void Foam::particleCellMap::surfaceCells
             else
             {
                 // Across a processor (or cyclic) boundary: the neighbour's
-                // centre is this centre plus the patch's delta
+                // centre is this centre plus the patch's delta (beyond the
+                // bounding sphere: outside, its distance unused)
                 const label patchi = mesh_.boundaryMesh().whichPatch(facei);
                 const fvPatch& fvp = mesh_.boundary()[patchi];
                 if (!fvp.coupled())
@@ -509,7 +510,8 @@ void Foam::particleCellMap::surfaceCells
                 {
                     patchDelta.set(patchi, fvp.delta().ptr());
                 }
-                dn = distance(C[celli] + patchDelta[patchi][k]);
+                const point x = C[celli] + patchDelta[patchi][k];
+                dn = mag(x - centre) > rOutside ? VGREAT : distance(x);
                 coeff = fvp.magSf()[k]*deltaCoeffs.boundaryField()[patchi][k];
             }
             if (dn < 0)
