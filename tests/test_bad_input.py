@@ -277,6 +277,7 @@ def test_ibm_bad_particle_dictionary_stops(tmp_path, particles, message):
 def test_dem_accepts_the_ibm_entries(tmp_path):
     case = make_case(tmp_path / "c", TWO + """
 rhoFluid 1.2; virtualMass 2; virtualInertia 4; maxParticleCo 0.5; maxSubSteps 1000;
+maxResponseCo 1;
 maxFractionGap 1e-6; coefficients { Uref 1; } volumeFraction { maxDepth 2; }
 forcing { method surface; } bedMonitor { } lubrication { }
 """, end=0.002, write_interval=0.002)

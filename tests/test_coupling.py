@@ -17,7 +17,7 @@ U0 = 0.2                       # initial speed along x [m/s]
 H = cases.PERIODIC_CUBE / 16   # the mesh's cells
 
 
-def coupling_run(tmp_path, entries="", dt=0.01, steps=4):
+def coupling_run(tmp_path, entries="", dt=0.01, steps=4, resistance=0.0):
     """Test-particleCoupling on one free sphere in the periodic cube:
     {key: {index...: [values]}} of its "key index... value..." lines."""
     case = cases.periodic_sphere_case(tmp_path / "case", 16, 0.1)
@@ -35,7 +35,8 @@ particles
 """)
     vec = lambda v: "(" + " ".join(f"{x:g}" for x in v) + ")"
     log = cases.run(case, "Test-particleCoupling", "-deltaT", f"{dt:g}", "-steps", str(steps),
-                    "-force", vec(FORCE), "-torque", vec(TORQUE)).read_text()
+                    "-force", vec(FORCE), "-torque", vec(TORQUE),
+                    "-resistance", f"{resistance:.17g}").read_text()
     out = {}
     for line in log.splitlines():
         m = re.match(r"^(demTimeStep|maxDeltaT|smallestCell|subSteps|velocity|omega)"
@@ -96,3 +97,44 @@ def test_sub_steps_and_the_fluid_step_limit(tmp_path):
 def test_too_many_sub_steps_stop_with_the_particle_named(tmp_path):
     with pytest.raises(RuntimeError, match=r"needs more than 1 DEM sub-steps.*particle ball"):
         coupling_run(tmp_path, "maxSubSteps 1;", dt=1.0, steps=1)
+
+
+@pytest.mark.parametrize("gain", [3.0, 5.0, 0.5])
+def test_a_resisting_load_holds_the_step_to_the_response_time(tmp_path, gain):
+    """A load F - k u_old (u_old the velocity of the step before) is
+    explicit damping: stable only for k dt/m < 2 (virtualMass 0, m' = m).
+    At k dt/m = 3 the sphere's velocity reverses every step and grows;
+    after the third step (the second in a row longer than the response
+    time) the particles allow m/k, which the change of load against the change
+    of velocity measures exactly for a linear load, but not below a quarter
+    of the step (k dt/m = 5). At 0.5 the step is
+    shorter than m/k and the limit stays the particle Courant number's."""
+    m = RHO_P * math.pi * D**3 / 6
+    dt = 0.01
+    k = gain * m / dt
+    out = coupling_run(tmp_path, "virtualMass 0; virtualInertia 0;", dt=dt, steps=5,
+                       resistance=k)
+    ux = [out["velocity"][(0, s)][0] for s in range(1, 6)]
+    speed = [math.hypot(*out["velocity"][(0, s)]) + math.hypot(*out["omega"][(0, s)]) * D / 2
+             for s in range(1, 6)]
+    courant_limit = [0.5 * H / v for v in speed]
+    limits = [out["maxDeltaT"][(s,)][0] for s in range(1, 6)]
+    if gain > 2:
+        assert all(a * b < 0 for a, b in zip(ux[1:], ux[2:]))
+        # one step too long is not enough: a contact's jolt is one step
+        for s in (0, 1):
+            assert limits[s] == pytest.approx(courant_limit[s], rel=1e-9)
+        response = max(m / k, dt / 4)
+        assert response < courant_limit[2]
+        for s in (2, 3, 4):
+            assert limits[s] == pytest.approx(min(response, courant_limit[s]), rel=1e-9)
+    else:
+        assert all(u > 0 for u in ux)
+        for s in range(5):
+            assert limits[s] == pytest.approx(courant_limit[s], rel=1e-9)
+
+
+@pytest.mark.parametrize("value", ["2", "0"])
+def test_a_response_courant_number_outside_the_stable_range_stops(tmp_path, value):
+    with pytest.raises(RuntimeError, match=rf"maxResponseCo {value} outside \(0, 2\)"):
+        coupling_run(tmp_path, f"maxResponseCo {value};", steps=1)

@@ -47,7 +47,7 @@ Description
     bedMonitor stops the run if a particle is lost, leaves the mesh, turns
     NaN or overlaps too much. Time series of single particles' loads are
     the function object particleLoads. The particles' side of the coupling
-    (virtual mass, DEM sub-steps, the step limit) is particleCoupling: a
+    (virtual mass, DEM sub-steps, the step limits) is particleCoupling: a
     fluid step that needs more than maxSubSteps DEM sub-steps (a runaway
     speed, a tiny or very stiff particle), or a DEM step that is not a
     positive number, stops the run naming the particle that sets the DEM
@@ -80,6 +80,10 @@ Usage
     impactSpeed     0.1;            // [m/s] the DEM sub-step resolves contacts
                                     // at the fastest particle's speed, at
                                     // least this (optional)
+    maxResponseCo   1;              // fluid step over a free particle's
+                                    // measured response time to a load that
+                                    // resists its motion, in (0, 2), with
+                                    // adjustTimeStep (optional)
     lubrication                     // (optional) normal lubrication of the
     {                               // gaps between free spheres and between a
         cutoff      1;              // sphere and a DEM wall below cutoff cells

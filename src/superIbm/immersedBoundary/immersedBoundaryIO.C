@@ -137,15 +137,7 @@ void Foam::immersedBoundary::readState()
     }
     innerMomentum_ = state->get<List<vector>>("innerMomentum");
     innerAngularMomentum_ = state->get<List<vector>>("innerAngularMomentum");
-    const label n = names_.size();
-    coupling_->setAccelerations
-    (
-        state->getOrDefault<List<vector>>("acceleration", List<vector>(n, Zero)),
-        state->getOrDefault<List<vector>>
-        (
-            "angularAcceleration", List<vector>(n, Zero)
-        )
-    );
+    coupling_->readState(*state);
     innerMomentumValid_ = true;
 }
 
@@ -159,8 +151,7 @@ void Foam::immersedBoundary::writeState() const
     extra.add("innerAngularMomentum", innerAngularMomentum_);
     extra.add("hydroForce", hydroForce_);
     extra.add("hydroTorque", hydroTorque_);
-    extra.add("acceleration", coupling_->lastAcceleration());
-    extra.add("angularAcceleration", coupling_->lastAngularAcceleration());
+    coupling_->writeState(extra);
     List<vector> X(names_.size());
     List<FixedList<scalar, 4>> q(names_.size());
     forAll(X, i)

@@ -19,6 +19,14 @@ void Foam::particleCoupling::read(const dictionary& dict)
     maxParticleCo_ = dict.getOrDefault<scalar>("maxParticleCo", maxParticleCo_);
     maxSubSteps_ = dict.getOrDefault<label>("maxSubSteps", maxSubSteps_);
     impactSpeed_ = dict.getOrDefault<scalar>("impactSpeed", impactSpeed_);
+    maxResponseCo_ = dict.getOrDefault<scalar>("maxResponseCo", maxResponseCo_);
+    if (!(maxResponseCo_ > 0 && maxResponseCo_ < 2))
+    {
+        FatalIOErrorInFunction(dict)
+            << "maxResponseCo " << maxResponseCo_ << " outside (0, 2): at 2"
+            << " and above a load that resists the motion makes it oscillate"
+            << " at the fluid step" << exit(FatalIOError);
+    }
     if (!(impactSpeed_ > 0))
     {
         FatalIOErrorInFunction(dict)
@@ -112,6 +120,93 @@ superDEM::TimeStepReport Foam::particleCoupling::demTimeScales
 }
 
 
+Foam::scalar Foam::particleCoupling::responseTime
+(
+    const label i,
+    const vector& force,
+    const vector& torque
+) const
+{
+    const superDEM::Superquadric& s = dem_.system().particleShape(i);
+    // Below this motion the load's change is the solvers' noise
+    const scalar visible = 1e-3*s.inscribedRadius();
+    const scalar V = s.volume(), m = dem_.system().particles().mass[i];
+    scalar tau = GREAT;
+
+    const vector& du = velocityChange_[i];
+    if (mag(du)*lastDeltaT_ > visible)
+    {
+        const scalar k = -((force - lastForce_[i]) & du)/magSqr(du);
+        const scalar mEff = (1 + virtualMass_*rhoFluid_*V/m)*m;
+        if (k > 0)
+        {
+            tau = min(tau, mEff/k);
+        }
+    }
+    const vector& dw = omegaChange_[i];
+    if (mag(dw)*s.boundingRadius()*lastDeltaT_ > visible)
+    {
+        const scalar k = -((torque - lastTorque_[i]) & dw)/magSqr(dw);
+        const Eigen::Vector3d n(toEigen(vector(dw/mag(dw))));
+        const scalar In = n.dot(dem_.system().worldInertia(i)*n);
+        const scalar IEff = (1 + virtualInertia_*rhoFluid_*V/m)*In;
+        if (k > 0)
+        {
+            tau = min(tau, IEff/k);
+        }
+    }
+    return tau;
+}
+
+
+void Foam::particleCoupling::measureResponse
+(
+    const UList<vector>& hydroForce,
+    const UList<vector>& hydroTorque
+)
+{
+    const superDEM::ParticleState& ps = dem_.system().particles();
+    forAll(names_, i)
+    {
+        if (ps.mode[i] != superDEM::MotionMode::Free)
+        {
+            continue;
+        }
+        const scalar tau = responseTime(i, hydroForce[i], hydroTorque[i]);
+        const scalar held = responseTime_[i];
+        const scalar relaxed = held < GREAT ? 1.01*held : GREAT;
+        // A single step longer than the response time is the jolt of a
+        // contact starting or ending; two in a row limit the step
+        tooLong_[i] = tau < lastDeltaT_ ? tooLong_[i] + 1 : 0;
+        if (tooLong_[i] < 2)
+        {
+            responseTime_[i] = relaxed;
+            cutGain_[i] = 0;
+            continue;
+        }
+        // A damping load's k does not depend on the step, so a cut lowers
+        // the step's gain deltaT/tau by the cut; a load that answers the
+        // velocity change over the step (the inertia of the forced fluid)
+        // scales as 1/deltaT and keeps its gain, and a shorter step does
+        // not cure it (the virtual mass does): hold the limit then
+        const scalar gain = lastDeltaT_/tau;
+        if (cutGain_[i] > 0 && gain > 0.5*cutGain_[i])
+        {
+            responseTime_[i] = held;
+        }
+        else
+        {
+            // Cutting the step by 4 at most at once
+            responseTime_[i] =
+                min(relaxed, max(tau, 0.25*lastDeltaT_/maxResponseCo_));
+            cutGain_[i] = gain;
+        }
+    }
+    lastForce_ = hydroForce;
+    lastTorque_ = hydroTorque;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::particleCoupling::particleCoupling
@@ -134,11 +229,20 @@ Foam::particleCoupling::particleCoupling
     maxParticleCo_(0.5),
     maxSubSteps_(1000),
     impactSpeed_(0.1),
+    maxResponseCo_(1),
     anyMoving_(false),
     anyFree_(false),
     lastAcceleration_(names.size(), Zero),
     lastAngularAcceleration_(names.size(), Zero),
-    subSteps_(0)
+    subSteps_(0),
+    velocityChange_(names.size(), Zero),
+    omegaChange_(names.size(), Zero),
+    lastDeltaT_(0),
+    lastForce_(names.size(), Zero),
+    lastTorque_(names.size(), Zero),
+    responseTime_(names.size(), GREAT),
+    tooLong_(names.size(), 0),
+    cutGain_(names.size(), 0)
 {
     const superDEM::ParticleState& ps = dem_.system().particles();
     forAll(names_, i)
@@ -236,6 +340,8 @@ void Foam::particleCoupling::move
     const bedMonitor* bed
 )
 {
+    measureResponse(hydroForce, hydroTorque);
+
     const superDEM::ParticleState& ps = dem_.system().particles();
     const label n = names_.size();
     List<Eigen::Vector3d> u0(n), w0(n), aFluid(n), alphaFluid(n);
@@ -281,7 +387,10 @@ void Foam::particleCoupling::move
         (
             free ? alphaFluid[i] : Eigen::Vector3d((ps.omega[i] - w0[i])/deltaT)
         );
+        velocityChange_[i] = toFoam(Eigen::Vector3d(ps.velocity[i] - u0[i]));
+        omegaChange_[i] = toFoam(Eigen::Vector3d(ps.omega[i] - w0[i]));
     }
+    lastDeltaT_ = deltaT;
     subSteps_ = nSub;
 
     if (anyFree_ && (mesh_.time().timeIndex() % 100 == 1 || nSub > maxSubSteps_))
@@ -334,6 +443,7 @@ Foam::scalar Foam::particleCoupling::maxDeltaT
     if (anyFree_)
     {
         dt = min(dt, maxSubSteps_*demTimeStep());
+        dt = min(dt, maxResponseCo_*min(responseTime_));
     }
     reduce(dt, minOp<scalar>());
 
@@ -357,14 +467,38 @@ Foam::scalar Foam::particleCoupling::maxDeltaT
 }
 
 
-void Foam::particleCoupling::setAccelerations
-(
-    const List<vector>& acceleration,
-    const List<vector>& angularAcceleration
-)
+void Foam::particleCoupling::writeState(dictionary& state) const
 {
-    lastAcceleration_ = acceleration;
-    lastAngularAcceleration_ = angularAcceleration;
+    state.add("acceleration", lastAcceleration_);
+    state.add("angularAcceleration", lastAngularAcceleration_);
+    state.add("velocityChange", velocityChange_);
+    state.add("omegaChange", omegaChange_);
+    state.add("responseDeltaT", lastDeltaT_);
+    state.add("responseTime", responseTime_);
+    state.add("responseTooLong", tooLong_);
+    state.add("responseCutGain", cutGain_);
+}
+
+
+void Foam::particleCoupling::readState(const dictionary& state)
+{
+    // The loads of the last step are the immersed boundary's entries
+    const label n = names_.size();
+    const List<vector> none(n, Zero);
+    lastAcceleration_ = state.getOrDefault<List<vector>>("acceleration", none);
+    lastAngularAcceleration_ =
+        state.getOrDefault<List<vector>>("angularAcceleration", none);
+    lastForce_ = state.getOrDefault<List<vector>>("hydroForce", none);
+    lastTorque_ = state.getOrDefault<List<vector>>("hydroTorque", none);
+    velocityChange_ = state.getOrDefault<List<vector>>("velocityChange", none);
+    omegaChange_ = state.getOrDefault<List<vector>>("omegaChange", none);
+    lastDeltaT_ = state.getOrDefault<scalar>("responseDeltaT", 0);
+    responseTime_ =
+        state.getOrDefault<scalarField>("responseTime", scalarField(n, GREAT));
+    tooLong_ =
+        state.getOrDefault<labelList>("responseTooLong", labelList(n, 0));
+    cutGain_ =
+        state.getOrDefault<scalarField>("responseCutGain", scalarField(n, 0));
 }
 
 

@@ -28,6 +28,21 @@ Description
     free non-sphere lighter than 1.5 rho_f at less than virtualMass 4 and
     virtualInertia 8 stop the run with a message.
 
+    The load of a step answers the velocity of the step before, so a load
+    that resists the motion with a coefficient k (force per velocity) is
+    explicit damping: stable for deltaT < 2 m'/k, m' = (1 + c) m, and
+    oscillating at the fluid step above (a flat face sliding or rocking on
+    a wall meets a resistance many times its free drag). Each free
+    particle's k is measured from the change of its load against the
+    change of its velocity over the step before, once that change moves it
+    visibly. Once two steps in a row were longer than m'/k, adjustTimeStep
+    holds the fluid step to maxResponseCo m'/k (the same for rotation with
+    I'), a quarter of the last step at the least; the limit relaxes by 1 %
+    a step. A cut that did not lower the step's gain deltaT/tau by half is
+    not repeated: a load that answers the velocity change over the step,
+    the inertia of the forced fluid, scales as 1/deltaT, and a shorter
+    step would not cure it (the virtual mass does).
+
 Usage
     In constant/particleProperties (all optional):
     \verbatim
@@ -36,6 +51,7 @@ Usage
     maxParticleCo   0.5;    // cells a surface point moves per fluid step
     maxSubSteps     1000;   // DEM sub-steps per fluid step at most
     impactSpeed     0.1;    // [m/s] lowest speed a contact is resolved at
+    maxResponseCo   1;      // fluid step over the measured response time
     \endverbatim
 
 SourceFiles
@@ -96,6 +112,10 @@ class particleCoupling
         //- Lowest speed the DEM sub-step resolves a contact at [m/s]
         scalar impactSpeed_;
 
+        //- Largest fluid step over a particle's measured response time
+        //  m'/k (explicit damping is stable below 2)
+        scalar maxResponseCo_;
+
         //- Any particle moves, any is free
         bool anyMoving_;
         bool anyFree_;
@@ -109,6 +129,29 @@ class particleCoupling
         //- DEM sub-steps of the last fluid step
         label subSteps_;
 
+        //- Per particle: the change of velocity and angular velocity over
+        //  the last step and the step's length, which the next step's load
+        //  change is measured against
+        List<vector> velocityChange_;
+        List<vector> omegaChange_;
+        scalar lastDeltaT_;
+
+        //- Per particle: the load of the last step
+        List<vector> lastForce_;
+        List<vector> lastTorque_;
+
+        //- Per particle: the measured response time m'/k, I'/k [s] (GREAT:
+        //  none measured)
+        scalarField responseTime_;
+
+        //- Per particle: the steps in a row that were longer than the
+        //  response time measured over them
+        labelList tooLong_;
+
+        //- Per particle: the step over the response time when the limit
+        //  last cut the step (0: no cut since the step was last stable)
+        scalarField cutGain_;
+
 
     // Private Member Functions
 
@@ -119,6 +162,25 @@ class particleCoupling
 
         //- The entries and their ranges, and the light non-spheres
         void read(const dictionary& dict);
+
+        //- The response time of free particle i, m'/k or I'/k, from its
+        //  load of the step against its velocity change over the last step
+        //  (GREAT: that change too small to tell or the load not resisting)
+        scalar responseTime
+        (
+            const label i,
+            const vector& force,
+            const vector& torque
+        ) const;
+
+        //- Update each free particle's response-time limit from the step's load
+        //  (F, T without the virtual-mass terms) against the last step's
+        //  velocity change
+        void measureResponse
+        (
+            const UList<vector>& hydroForce,
+            const UList<vector>& hydroTorque
+        );
 
 
 public:
@@ -185,22 +247,13 @@ public:
             return subSteps_;
         }
 
-        //- The accelerations of the last step (restart state)
-        const List<vector>& lastAcceleration() const
-        {
-            return lastAcceleration_;
-        }
-        const List<vector>& lastAngularAcceleration() const
-        {
-            return lastAngularAcceleration_;
-        }
+        //- Add the accelerations, velocity changes, loads and response
+        //  times of the last step to a restart state
+        void writeState(dictionary& state) const;
 
-        //- Set them from a restart state
-        void setAccelerations
-        (
-            const List<vector>& acceleration,
-            const List<vector>& angularAcceleration
-        );
+        //- Set them from a restart state (entries an older state lacks
+        //  start afresh)
+        void readState(const dictionary& state);
 };
 
 

@@ -110,7 +110,7 @@ const Foam::wordList& Foam::particleInput::ibmKeywords()
     ({
         "rhoFluid", "coefficients", "volumeFraction", "maxFractionGap",
         "forcing", "virtualMass", "virtualInertia", "maxParticleCo",
-        "maxSubSteps", "bedMonitor",
+        "maxSubSteps", "maxResponseCo", "bedMonitor",
         "impactSpeed", "lubrication"
     });
     return keywords;
