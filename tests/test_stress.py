@@ -4,7 +4,11 @@ the edges of the method. Each ends as expected: pass with its checks
 (momentum balance, overlap, rebound), or refused with a FOAM FATAL ERROR
 that says what to change, never a signal or silent nonsense."""
 
-from superibm import stress
+import shutil
+
+import numpy as np
+
+from superibm import cases, packing, stress
 
 SCENARIOS = {s.name: s for s in stress.scenarios()}
 
@@ -106,6 +110,30 @@ def test_pointed_body_lying_on_the_floor_rests(tmp_path):
     assert row["outcome"] == "pass", row
     assert m["state"] == "resting"
     assert abs(float(m["balance"])) < 1e-3
+
+
+def test_a_restart_keeps_the_response_time_limit(tmp_path):
+    """The pointed body while its step is held to the response time (from
+    about 0.07 s on): continued from the state written at 0.1 s it reaches
+    the state of the run that went on. A restart that measured afresh would
+    take the viscous cap's step first."""
+    case = SCENARIOS["shape-e2-0.5-AR2"].build(tmp_path / "continuous")
+    control = case / "system/controlDict"
+    for key, value in (("endTime", 0.14), ("writeInterval", 0.02), ("writePrecision", 17)):
+        cases.set_entry(control, key, value)
+    cases.run(case, "superIbmFoam")
+    restarted = tmp_path / "restarted"
+    shutil.copytree(case, restarted, ignore=lambda d, names: {
+        n for n in names if cases._is_number(n) and float(n) > 0.1 + 1e-9}
+        | {"postProcessing"})
+    cases.run(restarted, "superIbmFoam")
+    log = (case / "log.superIbmFoam").read_text()
+    assert "(particles)" in log[log.index("Time = 0.1"):]   # the limit acts there
+    a = packing.read_state(case, "0.14")
+    b = packing.read_state(restarted, "0.14")
+    # measured 5e-18 m; measuring afresh after the restart moved it 4e-12 m
+    assert np.abs(a["position"] - b["position"]).max() < 1e-15
+    assert np.abs(a["velocity"] - b["velocity"]).max() < 1e-14
 
 
 def test_lying_cylinder_rests_on_its_side(tmp_path):
