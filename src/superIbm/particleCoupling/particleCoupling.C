@@ -173,14 +173,14 @@ void Foam::particleCoupling::measureResponse
             continue;
         }
         const scalar tau = responseTime(i, hydroForce[i], hydroTorque[i]);
-        const scalar held = responseTime_[i];
+        const scalar held = responseLimit_[i];
         const scalar relaxed = held < GREAT ? 1.01*held : GREAT;
         // A single step longer than the response time is the jolt of a
         // contact starting or ending; two in a row limit the step
         tooLong_[i] = tau < lastDeltaT_ ? tooLong_[i] + 1 : 0;
         if (tooLong_[i] < 2)
         {
-            responseTime_[i] = relaxed;
+            responseLimit_[i] = relaxed;
             cutGain_[i] = 0;
             continue;
         }
@@ -192,12 +192,12 @@ void Foam::particleCoupling::measureResponse
         const scalar gain = lastDeltaT_/tau;
         if (cutGain_[i] > 0 && gain > 0.5*cutGain_[i])
         {
-            responseTime_[i] = held;
+            responseLimit_[i] = held;
         }
         else
         {
             // Cutting the step by 4 at most at once
-            responseTime_[i] =
+            responseLimit_[i] =
                 min(relaxed, max(tau, 0.25*lastDeltaT_/maxResponseCo_));
             cutGain_[i] = gain;
         }
@@ -240,7 +240,7 @@ Foam::particleCoupling::particleCoupling
     lastDeltaT_(0),
     lastForce_(names.size(), Zero),
     lastTorque_(names.size(), Zero),
-    responseTime_(names.size(), GREAT),
+    responseLimit_(names.size(), GREAT),
     tooLong_(names.size(), 0),
     cutGain_(names.size(), 0)
 {
@@ -443,7 +443,7 @@ Foam::scalar Foam::particleCoupling::maxDeltaT
     if (anyFree_)
     {
         dt = min(dt, maxSubSteps_*demTimeStep());
-        dt = min(dt, maxResponseCo_*min(responseTime_));
+        dt = min(dt, maxResponseCo_*min(responseLimit_));
     }
     reduce(dt, minOp<scalar>());
 
@@ -474,7 +474,7 @@ void Foam::particleCoupling::writeState(dictionary& state) const
     state.add("velocityChange", velocityChange_);
     state.add("omegaChange", omegaChange_);
     state.add("responseDeltaT", lastDeltaT_);
-    state.add("responseTime", responseTime_);
+    state.add("responseLimit", responseLimit_);
     state.add("responseTooLong", tooLong_);
     state.add("responseCutGain", cutGain_);
 }
@@ -493,8 +493,8 @@ void Foam::particleCoupling::readState(const dictionary& state)
     velocityChange_ = state.getOrDefault<List<vector>>("velocityChange", none);
     omegaChange_ = state.getOrDefault<List<vector>>("omegaChange", none);
     lastDeltaT_ = state.getOrDefault<scalar>("responseDeltaT", 0);
-    responseTime_ =
-        state.getOrDefault<scalarField>("responseTime", scalarField(n, GREAT));
+    responseLimit_ =
+        state.getOrDefault<scalarField>("responseLimit", scalarField(n, GREAT));
     tooLong_ =
         state.getOrDefault<labelList>("responseTooLong", labelList(n, 0));
     cutGain_ =

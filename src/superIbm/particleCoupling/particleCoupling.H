@@ -140,9 +140,9 @@ class particleCoupling
         List<vector> lastForce_;
         List<vector> lastTorque_;
 
-        //- Per particle: the measured response time m'/k, I'/k [s] (GREAT:
-        //  none measured)
-        scalarField responseTime_;
+        //- Per particle: the response time the step is held to [s]
+        //  (GREAT: none)
+        scalarField responseLimit_;
 
         //- Per particle: the steps in a row that were longer than the
         //  response time measured over them
@@ -247,8 +247,9 @@ public:
             return subSteps_;
         }
 
-        //- Add the accelerations, velocity changes, loads and response
-        //  times of the last step to a restart state
+        //- Add the accelerations, velocity changes and response limits of
+        //  the last step to a restart state (the loads of the step are the
+        //  immersed boundary's entries)
         void writeState(dictionary& state) const;
 
         //- Set them from a restart state (entries an older state lacks
