@@ -103,9 +103,9 @@ def test_pointed_body_lying_on_the_floor_rests(tmp_path):
     """eps1 2, eps2 0.5, aspect ratio 2, at rho_p/rho_f 2 on its flat side:
     the load of a step resists the last step's sliding with about 20 times
     its free Stokes drag, explicit damping at k dt/m' of 1.5 to 4 at the
-    viscous step cap, and it slid to and fro at 2-4 mm/s with the sign
-    changing from step to step. Held to the measured response time m'/k
-    it rests with its weight on the floor."""
+    viscous step cap: without a limit it slides to and fro at 2-4 mm/s,
+    the sign changing from step to step. Held to the measured response
+    time m'/k it rests with its weight on the floor."""
     row, m = evaluate(tmp_path, "shape-e2-0.5-AR2")
     assert row["outcome"] == "pass", row
     assert m["state"] == "resting"
