@@ -105,10 +105,10 @@ def test_a_resisting_load_holds_the_step_to_the_response_time(tmp_path, gain):
     explicit damping: stable only for k dt/m < 2 (virtualMass 0, m' = m).
     At k dt/m = 3 the sphere's velocity reverses every step and grows;
     after the third step (the second in a row longer than the response
-    time) the particles allow m/k, which the change of load against the change
-    of velocity measures exactly for a linear load, but not below a quarter
-    of the step (k dt/m = 5). At 0.5 the step is
-    shorter than m/k and the limit stays the particle Courant number's."""
+    time) the particles allow m/k, which the change of load against the
+    change of velocity measures exactly for a linear load, but not below a
+    quarter of the step (k dt/m = 5). At 0.5 the step is shorter than m/k
+    and the limit stays the particle Courant number's."""
     m = RHO_P * math.pi * D**3 / 6
     dt = 0.01
     k = gain * m / dt
