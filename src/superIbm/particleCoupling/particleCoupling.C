@@ -120,6 +120,17 @@ superDEM::TimeStepReport Foam::particleCoupling::demTimeScales
 }
 
 
+Foam::scalar Foam::particleCoupling::virtualShare
+(
+    const scalar coefficient,
+    const label i
+) const
+{
+    const scalar V = dem_.system().particleShape(i).volume();
+    return coefficient*rhoFluid_*V/dem_.system().particles().mass[i];
+}
+
+
 Foam::scalar Foam::particleCoupling::responseTime
 (
     const label i,
@@ -130,14 +141,14 @@ Foam::scalar Foam::particleCoupling::responseTime
     const superDEM::Superquadric& s = dem_.system().particleShape(i);
     // Below this motion the load's change is the solvers' noise
     const scalar visible = 1e-3*s.inscribedRadius();
-    const scalar V = s.volume(), m = dem_.system().particles().mass[i];
+    const scalar m = dem_.system().particles().mass[i];
     scalar tau = GREAT;
 
     const vector& du = velocityChange_[i];
     if (mag(du)*lastDeltaT_ > visible)
     {
         const scalar k = -((force - lastForce_[i]) & du)/magSqr(du);
-        const scalar mEff = (1 + virtualMass_*rhoFluid_*V/m)*m;
+        const scalar mEff = (1 + virtualShare(virtualMass_, i))*m;
         if (k > 0)
         {
             tau = min(tau, mEff/k);
@@ -149,7 +160,7 @@ Foam::scalar Foam::particleCoupling::responseTime
         const scalar k = -((torque - lastTorque_[i]) & dw)/magSqr(dw);
         const Eigen::Vector3d n(toEigen(vector(dw/mag(dw))));
         const scalar In = n.dot(dem_.system().worldInertia(i)*n);
-        const scalar IEff = (1 + virtualInertia_*rhoFluid_*V/m)*In;
+        const scalar IEff = (1 + virtualShare(virtualInertia_, i))*In;
         if (k > 0)
         {
             tau = min(tau, IEff/k);
@@ -353,14 +364,13 @@ void Foam::particleCoupling::move
         {
             const Eigen::Matrix3d I(dem_.system().worldInertia(i));
             const scalar m = ps.mass[i];
-            const scalar V = dem_.system().particleShape(i).volume();
             const Eigen::Vector3d G(dem_.netWeight(i));
             // The DEM advances m du/dt = F' + G (+ contacts); choose F' so
             // that without contacts (1 + c) m du/dt = F + c m a_old + G,
             // and the torque alike
-            const scalar c = virtualMass_*rhoFluid_*V/m;
+            const scalar c = virtualShare(virtualMass_, i);
             F = (F + c*m*toEigen(lastAcceleration_[i]) - c*G)/(1 + c);
-            const scalar ci = virtualInertia_*rhoFluid_*V/m;
+            const scalar ci = virtualShare(virtualInertia_, i);
             T = (T + ci*I*toEigen(lastAngularAcceleration_[i]))/(1 + ci);
             // The acceleration without contacts: the virtual-mass term must
             // not carry a contact's deceleration into the next step, where

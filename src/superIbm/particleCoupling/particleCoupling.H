@@ -163,6 +163,11 @@ class particleCoupling
         //- The entries and their ranges, and the light non-spheres
         void read(const dictionary& dict);
 
+        //- The virtual mass (or inertia) of particle i over its own for a
+        //  coefficient C_v (C_i): c = C rho_f V/m, m' = (1 + c) m, which
+        //  the update and the response time share
+        scalar virtualShare(const scalar coefficient, const label i) const;
+
         //- The response time of free particle i, m'/k or I'/k, from its
         //  load of the step against its velocity change over the last step
         //  (GREAT: that change too small to tell or the load not resisting)
