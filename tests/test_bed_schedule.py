@@ -3,7 +3,7 @@ windows (python/superibm/bed.py), on hand-made inputs."""
 
 import numpy as np
 
-from superibm import bed
+from superibm import bed, cases, summary
 
 U_TABLE = """
     distributor
@@ -54,3 +54,16 @@ def test_ranks_split_the_column_into_near_square_columns(tmp_path):
     text = (case / "system/decomposeParDict").read_text()
     assert "numberOfSubdomains 6;" in text
     assert "n (3 2 1);" in " ".join(text.split())
+
+
+def test_shipped_schedules_hold_the_fixed_bed_briefly_and_the_fluidised_bed_long():
+    """tutorials/vollmariBed: 0.2 to 1.2 m/s held 0.1 s each, 1.4 m/s 0.5 s,
+    1.6 m/s to endTime 1 s later; the same for both shapes."""
+    for shape in ("spheres", "cylinders"):
+        case = cases.TUTORIALS / "vollmariBed" / shape
+        windows = bed.velocity_schedule(case / "0.orig" / "U")
+        assert [u for u, _, _ in windows] == [0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6]
+        holds = [t1 - t0 for _, t0, t1 in windows[:-1]]
+        assert np.allclose(holds, [0.1] * 6 + [0.5])
+        end = summary.entry(case / "system" / "controlDict", "endTime")
+        assert np.isclose(end - windows[-1][1], 1.0)

@@ -13,11 +13,13 @@ set (harmonic0, see particleCellMap).
 
 Usage: python validation/bed_resolution.py [--resolutions 4 6 8]
            [--forcings matrix viscous] [--fractions radial2 harmonic0]
-           [--velocity 0.4] [--end-time 0.05] [--column 0.4]
+           [--velocity 0.4] [--end-time 0.05] [--column 0.4] [--courant 0.5]
 --column shortens the column above the distributor (the upper tap 0.05 m
 below its top) for the fine grids: below minimum fluidisation nothing
 rises above the packed bed (0.11 m), and the pressure drop between the
-distributor and any plane above the bed is the same.
+distributor and any plane above the bed is the same. --courant sets maxCo
+(the step is limited by the jets through the pores): the steady pressure
+drop of a given mesh depends on it.
 Results: validation/results/bed_resolution.csv and bed_resolution.png; a
 case whose row exists is not run again (delete the row to repeat it)."""
 
@@ -45,14 +47,15 @@ FRACTIONS = {
     "radial2": "{ maxDepth 2; refineBand 0.25; levelSet radial; remapTolerance 0.05; }",
     "harmonic0": "{ maxDepth 0; levelSet harmonic; remapTolerance 0.05; }",
 }
-FIELDS = ["forcing", "fraction", "resolution", "column", "cells", "U", "dP", "dP_interior",
+FIELDS = ["forcing", "fraction", "resolution", "column", "courant", "cells", "U", "dP",
+          "dP_interior",
           "ergun", "error_percent",
           "bvk", "bvk_error_percent", "eisfeld", "eisfeld_error_percent", "height", "voidage",
           "steps", "wall_seconds"]
 
 
-def run_dir(forcing, fraction, resolution, column):
-    return RUNS / f"{forcing}-{fraction}-r{resolution:g}-c{column:g}"
+def run_dir(forcing, fraction, resolution, column, courant):
+    return RUNS / f"{forcing}-{fraction}-r{resolution:g}-c{column:g}-co{courant:g}"
 
 
 def with_interior(row, end_time):
@@ -60,7 +63,7 @@ def with_interior(row, end_time):
     where its run directory is there to give it."""
     if not row.get("dP_interior"):
         case = run_dir(row["forcing"], row["fraction"], float(row["resolution"]),
-                       float(row["column"])) / "spheres"
+                       float(row["column"]), float(row["courant"])) / "spheres"
         time = f"{end_time:g}"
         if (case / time / "p").is_file():
             dp = bed.interior_pressure_drop(case, time, 1.2, float(row["height"]))
@@ -68,8 +71,8 @@ def with_interior(row, end_time):
     return row
 
 
-def run_case(forcing, fraction, resolution, velocity, end_time, column=0.4):
-    folder = run_dir(forcing, fraction, resolution, column)
+def run_case(forcing, fraction, resolution, velocity, end_time, column=0.4, courant=0.5):
+    folder = run_dir(forcing, fraction, resolution, column, courant)
     if folder.exists():
         shutil.rmtree(folder)
     case = bed.copy_case(folder)
@@ -78,6 +81,7 @@ def run_case(forcing, fraction, resolution, velocity, end_time, column=0.4):
     bed.set_schedule(case, [(0, velocity)])
     bed.set_entry(case / "system/controlDict", "endTime", end_time)
     bed.set_entry(case / "system/controlDict", "writeInterval", end_time)
+    bed.set_entry(case / "system/controlDict", "maxCo", courant)
     bed.set_entry(case / "constant/particleProperties", "forcing", FORCINGS[forcing])
     bed.set_entry(case / "constant/particleProperties", "volumeFraction", FRACTIONS[fraction])
     start = time.time()
@@ -98,6 +102,7 @@ def run_case(forcing, fraction, resolution, velocity, end_time, column=0.4):
     voidage = 1 - volume / (WIDTH * WIDTH * height)
     row = {
         "forcing": forcing, "fraction": fraction, "resolution": resolution, "column": column,
+        "courant": courant,
         "cells": cases.number_of_cells(case), "U": velocity, "dP": f"{dp[steady].mean():.4g}",
         "height": f"{height:.4g}", "voidage": f"{voidage:.4f}", "steps": len(t),
         "wall_seconds": f"{wall:.0f}",
@@ -121,6 +126,8 @@ def with_references(row):
         row["fraction"] = "radial2"
     if not row.get("column"):
         row["column"] = 0.4
+    if not row.get("courant"):
+        row["courant"] = 0.5
     return row
 
 
@@ -134,6 +141,8 @@ def main():
     ap.add_argument("--end-time", type=float, default=0.05)
     ap.add_argument("--column", type=float, default=0.4,
                     help="column height above the distributor [m]")
+    ap.add_argument("--courant", type=float, nargs="+", default=[0.5],
+                    help="maxCo of the runs")
     args = ap.parse_args()
 
     RESULTS.mkdir(parents=True, exist_ok=True)
@@ -141,14 +150,15 @@ def main():
     rows = ([with_interior(with_references(r), args.end_time) for r in csv.DictReader(open(out))]
             if out.exists() else [])
     done = {(r["forcing"], r["fraction"], float(r["resolution"]), float(r["U"]),
-             float(r["column"])) for r in rows}
-    todo = [(f, v, res) for res in args.resolutions for f in args.forcings for v in args.fractions
-            if (f, v, res, args.velocity, args.column) not in done]
-    for forcing, fraction, res in todo:
+             float(r["column"]), float(r["courant"])) for r in rows}
+    todo = [(f, v, res, co) for res in args.resolutions for f in args.forcings
+            for v in args.fractions for co in args.courant
+            if (f, v, res, args.velocity, args.column, co) not in done]
+    for forcing, fraction, res, co in todo:
         print(f"bed_resolution: {forcing} {fraction} D/dx {res:g} U {args.velocity:g} "
-              f"column {args.column:g} m", flush=True)
+              f"column {args.column:g} m maxCo {co:g}", flush=True)
         rows.append(run_case(forcing, fraction, res, args.velocity, args.end_time,
-                             args.column))
+                             args.column, co))
         write_rows(out, rows)
         print("  ", rows[-1], flush=True)
     write_rows(out, rows)      # the references of rows written before them
@@ -167,10 +177,13 @@ def plot(rows):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(5, 3.5))
-    for variant in sorted({(r["forcing"], r["fraction"]) for r in rows}):
+    def variant(r):
+        return r["forcing"], r["fraction"], f"maxCo {float(r['courant']):g}"
+
+    for v in sorted({variant(r) for r in rows}):
         sel = sorted((float(r["resolution"]), float(r["dP"]) / float(r["ergun"]))
-                     for r in rows if (r["forcing"], r["fraction"]) == variant)
-        ax.plot(*zip(*sel), "o-", label=" ".join(variant))
+                     for r in rows if variant(r) == v)
+        ax.plot(*zip(*sel), "o-", label=" ".join(v))
     ax.axhline(1, color="k", ls="--", label="Ergun")
     if rows:
         ax.axhline(float(rows[0]["bvk"]) / float(rows[0]["ergun"]), color="k", ls=":",
