@@ -44,6 +44,17 @@ def test_realisations_are_seeded():
     assert not np.allclose(a, c)
 
 
+def test_the_time_step_limit_is_written_and_checked(tmp_path):
+    """maxCo (--max-co) reaches the case's controlDict; a non-positive one
+    is refused before anything is written."""
+    case = arrays.ArrayCase(phi=0.2, n=20, re=10, max_co=0.5)
+    case.write(tmp_path / "c")
+    text = (tmp_path / "c" / "system" / "controlDict").read_text()
+    assert "maxCo           0.5;" in text
+    with pytest.raises(ValueError, match="max_co"):
+        arrays.ArrayCase(phi=0.2, n=20, max_co=0)
+
+
 def test_image_copies_cover_every_face_crossing():
     """Every point of a particle's ball (radius plus the forcing margin),
     wrapped into the cube, lies in one of its copies; no copy lies wholly

@@ -195,6 +195,8 @@ class ArrayCase:
         if algorithm not in ("simple", "transient"):
             raise ValueError("algorithm is simple or transient")
         self.algorithm = algorithm
+        if not max_co > 0:
+            raise ValueError("max_co must be positive")
         self.max_co, self.window, self.tolerance = float(max_co), float(window), float(tolerance)
         # cap on the run in d/U_s: time marching / SIMPLE-C pseudo time
         if convective_times is None:
@@ -598,11 +600,12 @@ def main(argv=None):
     p.add_argument("--gap", type=float, default=0.125, help="minimum surface gap [d]")
     p.add_argument("--shape", default="sphere")
     p.add_argument("--orientation", default="random", choices=sorted(ORIENTATIONS))
+    p.add_argument("--max-co", type=float, default=2.0, help="maxCo when time marching")
     p.add_argument("--run", action="store_true", help="mesh, run to steady, print the loads")
     p.add_argument("dir")
     a = p.parse_args(argv)
     c = ArrayCase(phi=a.phi, re=a.Re, n=a.N, resolution=a.resolution, seed=a.seed,
-                  gap=a.gap, shape=a.shape, orientation=a.orientation)
+                  gap=a.gap, shape=a.shape, orientation=a.orientation, max_co=a.max_co)
     if not a.run:
         c.write(a.dir)
         print(f"{a.dir}: {c.n} {c.shape}, phi {c.phi:g}, L = {c.length:.5g}, "
