@@ -1,5 +1,6 @@
-"""The velocity schedule of a bed's distributor and the means over its hold
-windows (python/superibm/bed.py), on hand-made inputs."""
+"""The velocity schedule of a bed's distributor, the means over its hold
+windows and the function objects' series of restarted runs
+(python/superibm/bed.py), on hand-made inputs and the shipped schedules."""
 
 import numpy as np
 
@@ -67,3 +68,18 @@ def test_shipped_schedules_hold_the_fixed_bed_briefly_and_the_fluidised_bed_long
         assert np.allclose(holds, [0.1] * 6 + [0.5])
         end = summary.entry(case / "system" / "controlDict", "endTime")
         assert np.isclose(end - windows[-1][1], 1.0)
+
+
+def test_a_second_run_from_the_same_time_is_read_after_the_first(tmp_path):
+    """OpenFOAM names the file of a second run from the same start time
+    <stem>_<start>.dat; its rows replace the first run's from its start."""
+    def write(start, file, rows):
+        d = tmp_path / "postProcessing" / "tap" / start
+        d.mkdir(parents=True, exist_ok=True)
+        (d / file).write_text("# Time p\n" + "".join(f"{t:g} {v:g}\n" for t, v in rows))
+    write("0", "surfaceFieldValue.dat", [(0.1, 1), (0.2, 1), (0.3, 1)])
+    write("0.2", "surfaceFieldValue.dat", [(0.25, 2), (0.3, 2), (0.35, 2)])   # stopped
+    write("0.2", "surfaceFieldValue_0.2.dat", [(0.25, 3), (0.3, 3), (0.4, 3)])
+    rows = bed._series(tmp_path, "tap", "surfaceFieldValue.dat")
+    assert rows[:, 0].tolist() == [0.1, 0.2, 0.25, 0.3, 0.4]
+    assert rows[:, 1].tolist() == [1, 1, 3, 3, 3]

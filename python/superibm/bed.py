@@ -30,12 +30,17 @@ def read_columns(path):
 
 def _series(case, name, file):
     """Rows of postProcessing/<name>/<start>/<file> of every start time, in
-    time order, the later start winning where runs overlap (a restart)."""
+    time order, the later run winning where runs overlap (a restart). A
+    second run from the same start time finds <file> there and OpenFOAM
+    writes <stem>_<start><suffix> beside it: that file follows <file>."""
     starts = sorted((p for p in (Path(case) / "postProcessing" / name).iterdir()
                      if (p / file).is_file()), key=lambda p: float(p.name))
     if not starts:
         raise FileNotFoundError(f"{case}: no postProcessing/{name}/*/{file}")
-    parts = [read_columns(p / file) for p in starts]
+    stem, suffix = Path(file).stem, Path(file).suffix
+    files = [f for p in starts for f in (p / file, p / f"{stem}_{p.name}{suffix}")
+             if f.is_file()]
+    parts = [read_columns(f) for f in files]
     out = parts[0]
     for part in parts[1:]:
         if len(part):
