@@ -10,11 +10,19 @@ outwards. The moving sphere runs from x = -2 d to 7 d in 9 d/U; the fixed
 one sits at x = 2.5 d. C_D is compared as a mean over two cell crossings.
 
 Usage: python validation/galilean_sphere.py [--Re 10] [--resolution 8]
-           [--courant 0.5] [--forcing fraction|surface]
-Cases run in validation/runs/galilean/<name>_{fixed,moving}; a case with
-its particle series is not run again. Prints the C_D of both at t = 1..9."""
+           [--courant 0.5 [0.25 ...]] [--forcing fraction|surface]
+           [--ddt "backward" | "Euler" | "CrankNicolson 0.9"]
+The step is capped at a viscous number of 1, so at low Re the Courant
+number is lowered (Re 1, D/dx 8: 0.125). Cases run in
+validation/runs/galilean/<name>_{fixed,moving}; a case with
+its particle series is not run again. Prints the C_D of both at t = 1..9
+for each Courant number and writes the values at t = 4.5 d/U, where the
+moving sphere passes the fixed one's position (same distances to inlet and
+outlet), and the difference at t = 9 d/U to validation/results/galilean.csv
+(rows of other cases are kept)."""
 
 import argparse
+import csv
 import re
 import shutil
 import sys
@@ -23,11 +31,21 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
 from superibm import cases  # noqa: E402
 from superibm.blockmesh import axis_grading  # noqa: E402
-from superibm.particles import particle_series  # noqa: E402
+from superibm.particles import particle_series, period_mean  # noqa: E402
 
 RUNS = Path(__file__).resolve().parent / "runs" / "galilean"
+RESULTS = Path(__file__).resolve().parent / "results" / "galilean.csv"
+FIELDS = ["case", "Re", "resolution", "forcing", "ddt", "courant", "cd_fixed",
+          "cd_moving", "error_percent", "error_percent_t9"]
 FORCINGS = {"fraction": "", "surface": "forcing { method surface; }"}
 END = 9.0
+# When the moving sphere passes the fixed one's position, x = 2.5 d: the same
+# distances to the inlet and the outlet
+MATCHED = 4.5
+# Largest viscous number nu dt/dx^2: beyond a few the explicit part of the
+# viscous term blows the run up (a signal at Re 1, Courant number 0.5,
+# viscous number 4; see python/superibm/singleparticle.py)
+MAX_VISCOUS_NUMBER = 1.0
 
 
 def block_mesh(res, growth=1.2, x=(-8.0, -3.0, 8.0, 13.0), side=4.0):
@@ -59,7 +77,7 @@ def set_entries(path, pairs):
     path.write_text(text)
 
 
-def make_case(dest, moving, re_, res, courant, forcing):
+def make_case(dest, moving, re_, res, courant, forcing, ddt):
     """The case in dest, from tutorials/sphere's files; blockMesh not run."""
     if dest.exists():
         shutil.rmtree(dest)
@@ -76,8 +94,8 @@ def make_case(dest, moving, re_, res, courant, forcing):
                 [("endTime", END), ("deltaT", courant / res), ("adjustTimeStep", "no"),
                  ("writeControl", "runTime"), ("writeInterval", END)])
     schemes = dest / "system/fvSchemes"
-    schemes.write_text(re.sub(r"div\(phi,U\)\s+[^;]*;", "div(phi,U) Gauss linear;",
-                              schemes.read_text()))
+    text = re.sub(r"div\(phi,U\)\s+[^;]*;", "div(phi,U) Gauss linear;", schemes.read_text())
+    schemes.write_text(re.sub(r"ddtSchemes\s*\{[^}]*\}", f"ddtSchemes {{ default {ddt}; }}", text))
     motion = ("position (-2 0 0); velocity (1 0 0); motion prescribed;" if moving
               else "position (2.5 0 0); motion fixed;")
     (dest / "constant/particleProperties").write_text(f"""\
@@ -93,19 +111,17 @@ particles {{ sphere {{ shape sphere; diameter 1; material solid; {motion} }} }}
 
 def mean_cd(series, t, res):
     """C_D averaged over two cell crossings (1/res each) ending at t."""
-    sel = (series["Time"] > t - 2.0 / res - 1e-9) & (series["Time"] <= t + 1e-9)
-    return float(series["Cd"][sel].mean())
+    return period_mean(series["Time"], series["Cd"], t, 2.0 / res)
 
 
-def main():
-    p = argparse.ArgumentParser(description=__doc__,
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--Re", type=float, default=10)
-    p.add_argument("--resolution", type=int, default=8)
-    p.add_argument("--courant", type=float, default=0.5, help="U dt/dx of both")
-    p.add_argument("--forcing", default="fraction", choices=tuple(FORCINGS))
-    a = p.parse_args()
-    name = f"Re{a.Re:g}-r{a.resolution}-co{a.courant:g}-{a.forcing}"
+def case_name(re_, res, courant, forcing, ddt):
+    scheme = "" if ddt == "backward" else "-" + ddt.replace(" ", "")
+    return f"Re{re_:g}-r{res}-co{courant:g}-{forcing}{scheme}"
+
+
+def run_pair(re_, res, courant, forcing, ddt):
+    """C_D series of the fixed and the moving sphere, run if missing."""
+    name = case_name(re_, res, courant, forcing, ddt)
     series = {}
     for kind in ("fixed", "moving"):
         case = RUNS / f"{name}_{kind}"
@@ -114,14 +130,64 @@ def main():
             if series[kind]["Time"][-1] < END - 1e-9:
                 raise FileNotFoundError
         except FileNotFoundError:
-            make_case(case, kind == "moving", a.Re, a.resolution, a.courant, a.forcing)
+            make_case(case, kind == "moving", re_, res, courant, forcing, ddt)
             cases.run(case, "blockMesh")
             cases.run(case, "superIbmFoam")
             series[kind] = particle_series(case, "sphere")
-    print(f"{name}: C_D fixed, moving, moving/fixed - 1")
-    for t in range(1, int(END) + 1):
-        f, m = (mean_cd(series[k], t, a.resolution) for k in ("fixed", "moving"))
-        print(f"  t = {t} d/U: {f:.4f} {m:.4f} {100 * (m / f - 1):+.2f} %")
+    return name, series
+
+
+def write_rows(new_rows):
+    """galilean.csv with new_rows replacing the rows of the same cases."""
+    old = []
+    if RESULTS.is_file():
+        with open(RESULTS, newline="") as f:
+            old = list(csv.DictReader(f))
+    names = {r["case"] for r in new_rows}
+    rows = [r for r in old if r["case"] not in names] + new_rows
+    rows.sort(key=lambda r: (r["forcing"], float(r["Re"]), int(r["resolution"]), r["ddt"],
+                             -float(r["courant"])))
+    RESULTS.parent.mkdir(parents=True, exist_ok=True)
+    with open(RESULTS, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=FIELDS)
+        w.writeheader()
+        w.writerows(rows)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--Re", type=float, default=10)
+    p.add_argument("--resolution", type=int, default=8)
+    p.add_argument("--courant", type=float, nargs="+", default=[0.5],
+                   help="U dt/dx of both")
+    p.add_argument("--forcing", default="fraction", choices=tuple(FORCINGS))
+    p.add_argument("--ddt", default="backward", help="ddtSchemes default of both")
+    a = p.parse_args()
+    rows = []
+    for asked in a.courant:
+        # nu dt/dx^2 = Co res/Re with d = U = 1
+        courant = min(asked, MAX_VISCOUS_NUMBER * a.Re / a.resolution)
+        if courant < asked:
+            print(f"Courant number {asked:g} -> {courant:g}: viscous number"
+                  f" {MAX_VISCOUS_NUMBER:g} at Re {a.Re:g}, D/dx {a.resolution}")
+        if any(float(r["courant"]) == float(f"{courant:g}") for r in rows):
+            continue
+        name, series = run_pair(a.Re, a.resolution, courant, a.forcing, a.ddt)
+        print(f"{name}: C_D fixed, moving, moving/fixed - 1")
+        cd = {}
+        for t in sorted({*range(1, int(END) + 1), MATCHED}):
+            f, m = (mean_cd(series[k], t, a.resolution) for k in ("fixed", "moving"))
+            cd[t] = (f, m)
+            mark = " (at the fixed sphere's position)" if t == MATCHED else ""
+            print(f"  t = {t:g} d/U: {f:.4f} {m:.4f} {100 * (m / f - 1):+.2f} %{mark}")
+        f, m = cd[MATCHED]
+        rows.append({"case": name, "Re": f"{a.Re:g}", "resolution": a.resolution,
+                     "forcing": a.forcing, "ddt": a.ddt, "courant": f"{courant:g}",
+                     "cd_fixed": f"{f:.5f}", "cd_moving": f"{m:.5f}",
+                     "error_percent": f"{100 * (m / f - 1):.3f}",
+                     "error_percent_t9": f"{100 * (cd[END][1] / cd[END][0] - 1):.3f}"})
+    write_rows(rows)
 
 
 if __name__ == "__main__":

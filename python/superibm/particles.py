@@ -35,3 +35,14 @@ def steady_value(t, y, window=0.1):
     mean = float(y[sel].mean())
     slope = np.polyfit(t[sel], y[sel], 1)[0] if sel.sum() > 2 else 0.0
     return mean, float(abs(slope) / max(abs(mean), 1e-300))
+
+
+def period_mean(t, y, t_end, span):
+    """Mean of y over the samples in (t_end - span, t_end], times matched
+    to within half a step: for a series written every step and a span of
+    whole periods, each phase of the period counts once."""
+    t = np.asarray(t, dtype=float)
+    y = np.asarray(y, dtype=float)
+    half_step = 0.5 * float(np.median(np.diff(t)))
+    sel = (t > t_end - span + half_step) & (t <= t_end + half_step)
+    return float(y[sel].mean())
