@@ -73,7 +73,10 @@ Usage
                                     // needs virtualMass 4, virtualInertia 8
                                     // (else a FatalIOError)
     maxParticleCo   0.5;            // cells a particle surface may move per
-                                    // step, with adjustTimeStep (optional)
+                                    // step, with adjustTimeStep (optional);
+                                    // a moving body's drag error falls with
+                                    // it (validation/README.md, "A moving
+                                    // sphere against a fixed one")
     maxSubSteps     1000;           // DEM sub-steps per fluid step; a fixed
                                     // deltaT that needs more stops the run
                                     // (optional)
