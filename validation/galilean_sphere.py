@@ -42,9 +42,11 @@ END = 9.0
 # When the moving sphere passes the fixed one's position, x = 2.5 d: the same
 # distances to the inlet and the outlet
 MATCHED = 4.5
-# Largest viscous number nu dt/dx^2: beyond a few the explicit part of the
-# viscous term blows the run up (a signal at Re 1, Courant number 0.5,
-# viscous number 4; see python/superibm/singleparticle.py)
+# Largest viscous number nu dt/dx^2: at Re 1, Courant number 0.5 (viscous
+# number 4) the fixed sphere's run grows an odd-even mode in time and ends
+# in a floating-point exception, with either forcing, Euler or backward, 1
+# or 3 outer correctors, with or without the explicit part of the viscous
+# term (see python/superibm/singleparticle.py)
 MAX_VISCOUS_NUMBER = 1.0
 
 

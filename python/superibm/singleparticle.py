@@ -223,9 +223,11 @@ class Case:
       transient  pimpleFoam time marching, adjustable step at max_co, capped
                  at a viscous number nu dt/dx^2 = max_viscous_number: beyond
                  ~10 the run blows up (measured at Re = 0.1 with backward
-                 and Euler, 1 or 3 outer correctors), most likely through
-                 the explicit part of the viscous term, nu div(dev2(T(grad U))),
-                 which is not zero at the forced cells.
+                 and Euler, 1 or 3 outer correctors; validation/
+                 galilean_sphere.py's fixed sphere at Re 1 already at 4).
+                 The explicit part of the viscous term,
+                 nu div(dev2(T(grad U))), is not the cause: the Re 1 case
+                 blows up without it too.
       simple     for Re < SIMPLE_BELOW_RE: no time derivative (steadyState),
                  SIMPLE-C (consistent) with U relaxed by 0.9, p by 1; each
                  iteration is a pseudo step of SIMPLE_STEP d/U, so the
