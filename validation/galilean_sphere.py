@@ -43,10 +43,11 @@ END = 9.0
 # distances to the inlet and the outlet
 MATCHED = 4.5
 # Largest viscous number nu dt/dx^2: at Re 1, Courant number 0.5 (viscous
-# number 4) the fixed sphere's run grows an odd-even mode in time and ends
-# in a floating-point exception, with either forcing, Euler or backward, 1
-# or 3 outer correctors, with or without the explicit part of the viscous
-# term (see python/superibm/singleparticle.py)
+# number 4) the fixed sphere's run with 2 PISO correctors grows an odd-even
+# mode in time and ends in a floating-point exception, with either forcing,
+# Euler or backward, 1 or 3 outer correctors, with or without the explicit
+# part of the viscous term; with 6 correctors or SIMPLEC (consistent yes)
+# it runs (see python/superibm/singleparticle.py)
 MAX_VISCOUS_NUMBER = 1.0
 
 

@@ -227,7 +227,11 @@ class Case:
                  galilean_sphere.py's fixed sphere at Re 1 already at 4).
                  The explicit part of the viscous term,
                  nu div(dev2(T(grad U))), is not the cause: the Re 1 case
-                 blows up without it too.
+                 blows up without it too, and runs with 6 PISO correctors
+                 instead of 2 or with SIMPLEC (consistent yes), so it is
+                 most likely the pressure-velocity splitting, whose error
+                 grows once the viscous coupling outweighs the time
+                 derivative.
       simple     for Re < SIMPLE_BELOW_RE: no time derivative (steadyState),
                  SIMPLE-C (consistent) with U relaxed by 0.9, p by 1; each
                  iteration is a pseudo step of SIMPLE_STEP d/U, so the
