@@ -32,6 +32,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
 from superibm import cases  # noqa: E402
 from superibm.blockmesh import axis_grading  # noqa: E402
 from superibm.particles import particle_series, period_mean  # noqa: E402
+from superibm.validation import write_csv  # noqa: E402
 
 RUNS = Path(__file__).resolve().parent / "runs" / "galilean"
 RESULTS = Path(__file__).resolve().parent / "results" / "galilean.csv"
@@ -151,10 +152,7 @@ def write_rows(new_rows):
     rows.sort(key=lambda r: (r["forcing"], float(r["Re"]), int(r["resolution"]), r["ddt"],
                              -float(r["courant"])))
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
-    with open(RESULTS, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=FIELDS)
-        w.writeheader()
-        w.writerows(rows)
+    write_csv(RESULTS, rows, FIELDS)
 
 
 def main():
@@ -167,15 +165,16 @@ def main():
     p.add_argument("--forcing", default="fraction", choices=tuple(FORCINGS))
     p.add_argument("--ddt", default="backward", help="ddtSchemes default of both")
     a = p.parse_args()
-    rows = []
+    rows, done = [], set()
     for asked in a.courant:
         # nu dt/dx^2 = Co res/Re with d = U = 1
         courant = min(asked, MAX_VISCOUS_NUMBER * a.Re / a.resolution)
         if courant < asked:
             print(f"Courant number {asked:g} -> {courant:g}: viscous number"
                   f" {MAX_VISCOUS_NUMBER:g} at Re {a.Re:g}, D/dx {a.resolution}")
-        if any(float(r["courant"]) == float(f"{courant:g}") for r in rows):
+        if courant in done:
             continue
+        done.add(courant)
         name, series = run_pair(a.Re, a.resolution, courant, a.forcing, a.ddt)
         print(f"{name}: C_D fixed, moving, moving/fixed - 1")
         cd = {}
